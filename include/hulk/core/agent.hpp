@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <concepts>
+#include <cstddef>
 #include <type_traits>
 
 #include "hulk/core/action.hpp"
@@ -53,6 +54,20 @@ struct agent_traits {
   {
     return a.available_position();
   }
+  /// Optional: the agent's id, from a data member `id` or a member function `id()`.
+  static agent_id id(const T& a)
+    requires requires { { a.id } -> std::convertible_to<agent_id>; } ||
+             requires { { a.id() } -> std::convertible_to<agent_id>; }
+  {
+    if constexpr (requires { { a.id } -> std::convertible_to<agent_id>; }) return a.id;
+    else return a.id();
+  }
+};
+
+/// True when hulk can read an id from agents of type T (`agent_traits<T>::id`).
+template <class T>
+concept AgentWithId = requires(const T& a) {
+  { agent_traits<T>::id(a) } -> std::convertible_to<agent_id>;
 };
 
 /// An agent of the fleet.
@@ -72,6 +87,14 @@ concept Agent = requires(const T& a) {
   { agent_traits<T>::capabilities(a) } -> std::convertible_to<capability_set>;
   { agent_traits<T>::available_time(a) } -> std::convertible_to<time_point>;
 };
+
+/// The id of `a`: its own (`agent_traits<T>::id`) when it has one, otherwise `agent_id{index}`,
+/// its position in the caller's sequence of agents.
+template <class T>
+[[nodiscard]] agent_id agent_id_of(const T& a, std::size_t index) {
+  if constexpr (AgentWithId<T>) return agent_traits<T>::id(a);
+  else return agent_id{index};
+}
 
 /// The position type of an agent type.
 template <Agent T>
