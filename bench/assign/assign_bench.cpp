@@ -1,8 +1,10 @@
-// Alg. 1 (task assignment search + subteam formation) on random instances shaped like
-// SCENARIO.md. Time per planning call (ms), with counters: nodes expanded per call, time
-// per expanded node (us), and the shares of the call spent in the search and the formation.
+// Alg. 1 (task assignment search + covering subteam formation) on random instances shaped
+// like SCENARIO.md. Time per planning call (ms), with counters: nodes expanded per call,
+// time per expanded node (us), the search's and the formation's milliseconds per call and
+// the formation's share of the call (`form_share`).
 //
-//   BM_AssignAndForm/<N agents>/<known tasks>/<H>
+//   BM_AssignAndForm/<N agents>/<known tasks>/<H>   a plan from scratch
+//   BM_Replan/<N agents>/<known tasks>/<H>          the next plan, existing subteams extended
 //
 // Fleet: types A {perception, delivery}, B {perception, grasping}, C {delivery, grasping}
 // in the ratio 1 : 1.5 : 1.5, split over the bases (3, 3) and (27, 22). Tasks come in
@@ -117,28 +119,107 @@ instance make_instance(int n_agents, int n_tasks, unsigned seed) {
   return in;
 }
 
+hulk::assign::assignment_problem<task, agent> problem_of(const instance& in,
+                                                        const std::vector<hulk::assign::active_subteam>& subteams = {}) {
+  hulk::assign::assignment_problem<task, agent> p;
+  p.num_actions = 3;
+  p.tasks = in.entries;
+  p.agents = in.agents;
+  p.subteams = subteams;
+  p.first_new_team = hulk::team_id{1000u};
+  p.eta = hulk::saturating_duration({2.0, 3.0, 4.0});
+  return p;
+}
+
+template <class Result>
+void record(benchmark::State& state, const Result& r, double& nodes, double& search_s, double& form_s,
+            double& optimal, double& calls) {
+  if (r.status == hulk::status::infeasible) state.SkipWithError("no feasible assignment");
+  nodes += static_cast<double>(r.stats.search.nodes_expanded);
+  search_s += r.stats.search_time_s;
+  form_s += r.stats.formation_time_s;
+  optimal += r.status == hulk::status::optimal;
+  ++calls;
+}
+
+void counters(benchmark::State& state, double nodes, double search_s, double form_s, double optimal, double calls) {
+  state.counters["nodes"] = nodes / calls;
+  state.counters["us/node"] = nodes > 0 ? 1e6 * search_s / nodes : 0.0;
+  state.counters["search_ms"] = 1e3 * search_s / calls;
+  state.counters["form_ms"] = 1e3 * form_s / calls;
+  state.counters["form_share"] = search_s + form_s > 0 ? form_s / (search_s + form_s) : 0.0;
+  state.counters["optimal"] = optimal / calls;
+}
+
+// One planning call of Alg. 1 (search + covering formation) from scratch.
 void BM_AssignAndForm(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const int tasks = static_cast<int>(state.range(1));
   const std::size_t horizon = static_cast<std::size_t>(state.range(2));
   const instance in = make_instance(n, tasks, 7);
-  const hulk::saturating_duration eta({2.0, 3.0, 4.0});
+  const auto problem = problem_of(in);
   double nodes = 0, search_s = 0, form_s = 0, calls = 0, optimal = 0;
   for (auto _ : state) {
-    const auto r = hulk::assign::plan(in.entries, in.agents, eta, 0.0, 3, {.horizon = horizon});
-    if (r.status == hulk::status::infeasible) state.SkipWithError("no feasible assignment");
-    nodes += static_cast<double>(r.search.stats.nodes_expanded);
-    search_s += r.search_time_s;
-    form_s += r.formation_time_s;
-    optimal += r.status == hulk::status::optimal;
-    ++calls;
+    const auto r = hulk::assign::plan(problem, {.search = {.horizon = horizon}});
+    record(state, r, nodes, search_s, form_s, optimal, calls);
     benchmark::DoNotOptimize(r.chosen.xi);
   }
-  state.counters["nodes"] = nodes / calls;
-  state.counters["us/node"] = nodes > 0 ? 1e6 * search_s / nodes : 0.0;
-  state.counters["search_ms"] = 1e3 * search_s / calls;
-  state.counters["form_ms"] = 1e3 * form_s / calls;
-  state.counters["optimal"] = optimal / calls;
+  counters(state, nodes, search_s, form_s, optimal, calls);
+}
+
+// A replan (Sec. III-C, trigger I): a first plan ran, the first task of every subteam it
+// formed is executing (its members busy until its estimated end), and the next plan may
+// extend those subteams. Times the second call only; `extended` counts the existing
+// subteams it gives more tasks.
+void BM_Replan(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int tasks = static_cast<int>(state.range(1));
+  const std::size_t horizon = static_cast<std::size_t>(state.range(2));
+  instance in = make_instance(n, tasks, 7);
+  const auto first = hulk::assign::plan(problem_of(in), {.search = {.horizon = horizon}});
+  if (first.subteams.empty()) {
+    state.SkipWithError("the first plan formed nothing");
+    return;
+  }
+  std::vector<hulk::assign::active_subteam> subteams;
+  for (const auto& s : first.subteams) {
+    const hulk::task_id t = s.schedule.tasks.front();
+    auto& e = in.entries[t.index()];
+    e.state = hulk::assign::task_state::executing;
+    e.expected_end = s.schedule.end.front();
+    hulk::assign::active_subteam a;
+    a.id = s.schedule.id;
+    a.executing = t;
+    for (const auto& m : s.members) {
+      a.members.push_back(m.agent);
+      auto& ag = in.agents[m.agent.index()];
+      ag.free_at = e.expected_end;
+      ag.free_pos = s.regions.front();
+    }
+    subteams.push_back(std::move(a));
+  }
+  // Tasks that had to start together with a task now executing have started too.
+  for (auto& e : in.entries)
+    if (e.state == hulk::assign::task_state::pending && e.together_group >= 0)
+      for (const auto& f : in.entries)
+        if (f.state == hulk::assign::task_state::executing && f.together_group == e.together_group) {
+          e.together_group = -1;
+          break;
+        }
+  for (auto& e : in.entries)
+    if (e.state == hulk::assign::task_state::executing) e.together_group = -1;
+  auto problem = problem_of(in, subteams);
+  problem.now = 1.0;
+  problem.first_new_team = hulk::team_id{2000u};
+  double nodes = 0, search_s = 0, form_s = 0, calls = 0, optimal = 0, extended = 0;
+  for (auto _ : state) {
+    const auto r = hulk::assign::plan(problem, {.search = {.horizon = horizon}});
+    record(state, r, nodes, search_s, form_s, optimal, calls);
+    for (const auto& s : r.subteams) extended += s.schedule.existing;
+    benchmark::DoNotOptimize(r.chosen.xi);
+  }
+  counters(state, nodes, search_s, form_s, optimal, calls);
+  state.counters["extended"] = extended / calls;
 }
 
 void arguments(benchmark::internal::Benchmark* b) {
@@ -147,5 +228,6 @@ void arguments(benchmark::internal::Benchmark* b) {
       for (int h : {4, 6, 8}) b->Args({n, t, h});
 }
 BENCHMARK(BM_AssignAndForm)->Apply(arguments)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Replan)->Args({80, 30, 6})->Args({150, 80, 6})->Args({1000, 300, 6})->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Umbrella header of the task module: task states, mission posets as plain data, the
-/// online task graph (paper, Sec. III-A.1) and their concepts.
+/// Umbrella header of the task module: task and mission states, mission posets as plain
+/// data, the online task graph (paper, Sec. III-A.1) with the task life cycle of online
+/// execution (Sec. III-C.1: reopen, fail, cancel a mission) and their concepts.
 
 #include "hulk/task/archetypes.hpp"
 #include "hulk/task/concepts.hpp"

@@ -5,6 +5,9 @@
 int misuse() {
   std::vector<hulk::assign::task_entry<hulk::task_spec<2>>> entries;
   std::vector<int> agents(3);
-  const auto r = hulk::assign::assign_tasks(entries, agents, hulk::saturating_duration{}, 0.0, 3);
+  hulk::assign::assignment_problem<hulk::task_spec<2>, int> p;
+  p.tasks = entries;
+  p.agents = agents;
+  const auto r = hulk::assign::assign_tasks(p);
   return static_cast<int>(r.ranked.size());
 }

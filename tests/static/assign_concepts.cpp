@@ -30,6 +30,29 @@ struct wrong_arity {
 struct no_travel_time {
   double time(const Eigen::Vector2d&, const Eigen::Vector2d&, double) const { return 0; }
 };
+// Agent-aware: reads the user's agent (ground and aerial robots can differ).
+struct by_agent {
+  double travel_time(const hulk::basic_agent<2>& a, const Eigen::Vector2d& p, const Eigen::Vector2d& q) const {
+    return (q - p).lpNorm<1>() / a.speed;
+  }
+};
+// Checked with the dimension the algorithms call it with: a 2-D model for 3-D agents fails.
+struct planar_only {
+  double travel_time(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double v) const { return (q - p).norm() / v; }
+};
+struct counts_incumbents {
+  void on_incumbent(const hulk::assign::incumbent_event&) {}
+};
+struct misspelt_hook {
+  void on_incumbnet(const hulk::assign::incumbent_event&) {}
+};
+struct wrong_event {
+  void on_incumbent(int) {}
+};
+struct one_right_one_wrong {
+  void on_node_expanded(const hulk::assign::node_expanded_event&) {}
+  void on_incumbent(const hulk::assign::node_expanded_event&) {}
+};
 }  // namespace
 
 static_assert(hulk::Agent<hulk::basic_agent<2>>);
@@ -52,5 +75,20 @@ static_assert(!hulk::DurationFunction<wrong_arity>);
 static_assert(hulk::NavigationModel<hulk::straight_line_navigation>);
 static_assert(hulk::NavigationModel<hulk::archetypes::navigation>);
 static_assert(!hulk::NavigationModel<no_travel_time>);
+static_assert(hulk::NavigationModel<by_agent, hulk::basic_agent<2>>);
+static_assert(!hulk::NavigationModel<by_agent, hulk::basic_agent<3>>);
+static_assert(hulk::NavigationModel<planar_only, hulk::basic_agent<2>>);
+static_assert(!hulk::NavigationModel<planar_only, hulk::basic_agent<3>>);
+static_assert(hulk::NavigationModel<hulk::straight_line_navigation, hulk::basic_agent<3>>);
+static_assert(hulk::NavigationModel<hulk::archetypes::navigation, hulk::archetypes::agent>);
+
+static_assert(hulk::AgentWithId<hulk::basic_agent<2>>);
+static_assert(!hulk::AgentWithId<hulk::archetypes::agent>);
+
+static_assert(hulk::assign::SearchObserver<hulk::null_observer>);
+static_assert(hulk::assign::SearchObserver<counts_incumbents>);
+static_assert(!hulk::assign::SearchObserver<misspelt_hook>);
+static_assert(!hulk::assign::SearchObserver<wrong_event>);
+static_assert(!hulk::assign::SearchObserver<one_right_one_wrong>);
 
 static_assert(hulk::task::TaskGraph<hulk::task::task_graph<hulk::task_spec<2>>>);

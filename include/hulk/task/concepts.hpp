@@ -49,11 +49,18 @@ concept MissionPoset = requires(const P& p) {
 ///
 /// *Syntactic*: on a const `g` and a `task_id t`: `g.task_count()`, `g.state(t)` (a
 /// `task_state`), `g.mission(t)` (a `mission_id`), and forward ranges of `task_id` from
-/// `g.predecessors(t)`, `g.successors(t)`, `g.together_group(t)`, `g.unfinished()` and
-/// `g.ready()`; `g.is_ready(t)` converts to `bool`.
-/// *Semantic*: ids are dense and stable; `ready()` are the pending tasks whose predecessors
-/// are all finished or executing; `together_group(t)` contains `t`; the before relation is
-/// acyclic.
+/// `g.predecessors(t)`, `g.successors(t)`, `g.together_group(t)`,
+/// `g.pending_together_group(t)`, `g.unfinished()` and `g.ready()`; `g.is_ready(t)`
+/// converts to `bool`.
+/// *Semantic*: ids are dense and stable; the before relation is acyclic; `state(t)` is any
+/// of the five `task_state`s, `finished`, `failed` and `cancelled` being terminal;
+/// `unfinished()` are the pending and executing tasks; `ready()` are the pending tasks whose
+/// predecessors are all finished or executing; no pending task has a failed or cancelled
+/// predecessor, nor, unless it was reopened, a failed together partner (a failure has
+/// cascaded to them); an executing task's predecessors are finished. `together_group(t)` contains
+/// `t` and every task that must start with it, whatever its state; `pending_together_group(t)` is
+/// its pending members, the ones a consumer must still start at the same time (after a task is
+/// reopened, its group may mix executing and pending members).
 /// *Models*: `hulk::task::task_graph<P>` for any payload `P`.
 template <class G>
 concept TaskGraph = requires(const G& g, task_id t) {
@@ -64,10 +71,14 @@ concept TaskGraph = requires(const G& g, task_id t) {
   { g.predecessors(t) } -> std::ranges::forward_range;
   { g.successors(t) } -> std::ranges::forward_range;
   { g.together_group(t) } -> std::ranges::forward_range;
+  { g.pending_together_group(t) } -> std::ranges::forward_range;
   { g.unfinished() } -> std::ranges::forward_range;
   { g.ready() } -> std::ranges::forward_range;
   requires std::same_as<
       std::remove_cvref_t<std::ranges::range_reference_t<decltype(g.predecessors(t))>>, task_id>;
+  requires std::same_as<
+      std::remove_cvref_t<std::ranges::range_reference_t<decltype(g.pending_together_group(t))>>,
+      task_id>;
   requires std::same_as<
       std::remove_cvref_t<std::ranges::range_reference_t<decltype(g.unfinished())>>, task_id>;
   requires std::same_as<std::remove_cvref_t<std::ranges::range_reference_t<decltype(g.ready())>>,

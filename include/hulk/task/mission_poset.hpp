@@ -1,9 +1,9 @@
 #pragma once
 /// @file
-/// Task states and the plain-data form of a mission's poset (paper, eq. 3): task names, the
-/// `before` pairs (finish before start) and the `together` groups (start at the same time),
-/// by local task index. `hulk::ltl::poset` offers the same accessors, so either can be
-/// added to a task graph.
+/// Task and mission states, and the plain-data form of a mission's poset (paper, eq. 3):
+/// task names, the `before` pairs (finish before start) and the `together` groups (start at
+/// the same time), by local task index. `hulk::ltl::poset` offers the same accessors, so
+/// either can be added to a task graph.
 
 #include <cstddef>
 #include <cstdint>
@@ -15,11 +15,16 @@
 
 namespace hulk::task {
 
-/// Where a task is in its life (paper, Alg. 1: executing tasks keep their assignment).
+/// Where a task is in its life (paper, Alg. 1: executing tasks keep their assignment;
+/// Sec. III-C.1: a subteam whose local coordination returns infeasible hands its task back).
+/// `failed` and `cancelled` are terminal, like `finished`; the transitions between the states
+/// are those of `task_graph` (see task_graph.hpp).
 enum class task_state : std::uint8_t {
-  pending,    ///< Known, not started.
+  pending,    ///< Known, not started (or started and reopened).
   executing,  ///< Started, not finished.
   finished,   ///< Done.
+  failed,     ///< Can never be done (no capable agents left, or it depends on a failed task).
+  cancelled,  ///< Dropped with its mission.
 };
 
 [[nodiscard]] constexpr std::string_view to_string(task_state s) noexcept {
@@ -30,11 +35,53 @@ enum class task_state : std::uint8_t {
       return "executing";
     case task_state::finished:
       return "finished";
+    case task_state::failed:
+      return "failed";
+    case task_state::cancelled:
+      return "cancelled";
   }
   return "?";
 }
 
+/// True for the states a task never leaves: finished, failed, cancelled.
+[[nodiscard]] constexpr bool is_terminal(task_state s) noexcept {
+  return s == task_state::finished || s == task_state::failed || s == task_state::cancelled;
+}
+
 inline std::ostream& operator<<(std::ostream& os, task_state s) { return os << to_string(s); }
+
+/// Where a mission stands, from the states of its tasks (`task_graph::mission_state`).
+/// The first terminal outcome wins: a mission fails as soon as one of its tasks fails (the
+/// mission can then never be satisfied, whatever its other tasks do), is cancelled when
+/// tasks were cancelled and none failed, and is finished when every task finished.
+enum class mission_status : std::uint8_t {
+  active,     ///< Some task pending or executing, none failed or cancelled.
+  finished,   ///< Every task finished.
+  failed,     ///< Some task failed (tasks may still be executing or pending).
+  cancelled,  ///< Some task cancelled, none failed.
+};
+
+[[nodiscard]] constexpr std::string_view to_string(mission_status s) noexcept {
+  switch (s) {
+    case mission_status::active:
+      return "active";
+    case mission_status::finished:
+      return "finished";
+    case mission_status::failed:
+      return "failed";
+    case mission_status::cancelled:
+      return "cancelled";
+  }
+  return "?";
+}
+
+inline std::ostream& operator<<(std::ostream& os, mission_status s) { return os << to_string(s); }
+
+/// What `task_graph::cancel_mission` does with the mission's executing tasks.
+enum class executing_policy : std::uint8_t {
+  finish,  ///< They count as finished (the subteams completed them, or are let finish).
+  abort,   ///< They are cancelled (the subteams were called back).
+};
 
 /// The default task payload: nothing.
 struct no_payload {

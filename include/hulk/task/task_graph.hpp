@@ -13,9 +13,43 @@
 /// keeps the transitive reduction per mission. Successors are not shared: a member may
 /// finish later than its partner.
 ///
-/// States follow Alg. 1: pending -> executing -> finished. `ready()` lists the pending tasks
-/// whose predecessors are all finished or executing: the assignment may plan them now,
-/// to start once the executing predecessors finish.
+/// Life cycle. Alg. 1 moves a task pending -> executing -> finished; online execution
+/// (Sec. III-C.1) needs the ways back and out as well:
+///
+///   transition                 from                 to         when
+///   mark_executing(t)          pending              executing  every predecessor finished
+///   mark_group_executing(t)    pending              executing  t and its pending partners
+///   mark_finished(t)           executing            finished
+///   reopen(t)                  executing            pending    local strategy infeasible,
+///                                                              or the subteam lost agents
+///   fail(t, reason)            pending, executing   failed     no capable agents left;
+///                                                              cascades (below)
+///   cancel_mission(m, policy)  pending              cancelled
+///                              executing            finished (policy finish) or cancelled
+///                                                   (policy abort)
+///
+/// finished, failed and cancelled are terminal. Any other transition throws
+/// `hulk::invalid_argument` with a sentence naming the operation, the task (name and id),
+/// its state and what the operation needs; nothing changes when a call throws.
+///
+/// Invariants kept by every transition (and relied on by `ready()`, `is_ready`, `can_start`,
+/// whose meaning is that of Alg. 1):
+/// - a pending task has no failed or cancelled predecessor (`fail` fails the tasks after a
+///   failed one; `cancel_mission` ends every unfinished task of the mission, and relations
+///   never cross missions);
+/// - a pending task that never started has no failed together partner. A reopened one may
+///   have one (the partner failed while both executed): its group did start together, so
+///   it restarts on its own like any reopened task;
+/// - an executing task's predecessors are all finished;
+/// - `unfinished()` holds exactly the pending and executing tasks.
+///
+/// Subtask progress: `mark_subtask_done(t, s)` records that subtask `s` of the executing
+/// task `t` is done; `reopen` keeps the record, so the next subteam does only the rest.
+///
+/// Together groups after a `reopen`: the start-together relation was honoured when the group
+/// started; a reopened task restarts on its own, while its partners keep their states.
+/// `together_group(t)` still lists every member; what must still start at the same time is
+/// `pending_together_group(t)`, which `mark_group_executing` starts.
 
 #include <boost/graph/adjacency_list.hpp>
 
@@ -24,12 +58,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <ostream>
 #include <span>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -37,6 +73,7 @@
 #include "hulk/core/error.hpp"
 #include "hulk/core/ids.hpp"
 #include "hulk/task/concepts.hpp"
+#include "hulk/task/detail/life_cycle.hpp"
 #include "hulk/task/mission_poset.hpp"
 
 namespace hulk::task {
@@ -206,6 +243,8 @@ class task_graph {
       std::vector<task_id> group;
       for (std::size_t j : members[find(i)]) group.push_back(ids[j]);
       groups_.push_back(std::move(group));
+      reasons_.emplace_back();
+      done_.emplace_back();
       unfinished_.push_back(ids[i]);
     }
     for (std::size_t b = 0; b < n; ++b) {
@@ -246,11 +285,22 @@ class task_graph {
   }
   /// Tasks that start only after `t` finished (direct ones).
   [[nodiscard]] std::span<const task_id> successors(task_id t) const { return succs_[checked(t)]; }
-  /// The tasks that start together with `t`, `t` included, by increasing id.
+  /// The tasks that start together with `t`, `t` included, by increasing id, whatever their
+  /// states (see `pending_together_group` for the members that still have to start).
   [[nodiscard]] std::span<const task_id> together_group(task_id t) const {
     return groups_[checked(t)];
   }
-  /// Pending and executing tasks, by increasing id: what an assignment search iterates.
+  /// The members of `t`'s together group that are pending (`t` included if pending), by
+  /// increasing id: the tasks that still have to start at the same time. Equal to
+  /// `together_group(t)` until a member is reopened, fails or starts alone.
+  [[nodiscard]] std::vector<task_id> pending_together_group(task_id t) const {
+    std::vector<task_id> out;
+    for (task_id u : groups_[checked(t)])
+      if (states_[u.index()] == task_state::pending) out.push_back(u);
+    return out;
+  }
+  /// Pending and executing tasks (not finished, failed or cancelled), by increasing id:
+  /// what an assignment search iterates.
   [[nodiscard]] std::span<const task_id> unfinished() const noexcept { return unfinished_; }
   /// The tasks of mission `m`, by local index; empty for an unknown mission.
   [[nodiscard]] std::span<const task_id> tasks_of(hulk::mission_id m) const {
@@ -270,6 +320,26 @@ class task_graph {
     if (it == tasks_of_.end()) return false;
     return std::all_of(it->second.begin(), it->second.end(),
                        [&](task_id t) { return states_[t.index()] == task_state::finished; });
+  }
+  /// Where mission `m` stands (see `mission_status`): failed as soon as one task failed,
+  /// else cancelled if a task was cancelled, else finished if every task finished, else
+  /// active. A coordinator's success rate is the share of missions that end `finished`;
+  /// `failed` never turns into anything else, so it can be counted when it happens. A
+  /// mission cancelled with `executing_policy::finish` when nothing was pending any more
+  /// ends `finished`: no task was dropped. Throws `hulk::invalid_argument` for an unknown
+  /// mission.
+  [[nodiscard]] mission_status mission_state(hulk::mission_id m) const {
+    const auto& ids = checked_mission(m, "mission_state");
+    bool any_cancelled = false;
+    bool all_finished = true;
+    for (task_id t : ids) {
+      const task_state s = states_[t.index()];
+      if (s == task_state::failed) return mission_status::failed;
+      any_cancelled = any_cancelled || s == task_state::cancelled;
+      all_finished = all_finished && s == task_state::finished;
+    }
+    if (any_cancelled) return mission_status::cancelled;
+    return all_finished ? mission_status::finished : mission_status::active;
   }
 
   /// Pending, and every predecessor finished or executing (paper, Alg. 1).
@@ -294,38 +364,160 @@ class task_graph {
     return true;
   }
 
-  /// pending -> executing. Finish-before-start: throws `hulk::invalid_argument` when `t` is
-  /// not pending or a predecessor has not finished.
-  void mark_executing(task_id t) {
-    require_startable(t);
-    states_[t.index()] = task_state::executing;
-    graph_[t.index()].state = task_state::executing;
+  /// Why `t` failed: the caller's reason, or for a task failed by the cascade "depends on
+  /// failed task 'name' (id N)" / "starts together with failed task 'name' (id N)". Empty
+  /// for a task that did not fail.
+  [[nodiscard]] const std::string& failure_reason(task_id t) const { return reasons_[checked(t)]; }
+  /// The subtasks recorded done for `t`, by increasing id, without repeats. Kept through
+  /// `reopen` and after the task ends.
+  [[nodiscard]] std::span<const hulk::subtask_id> done_subtasks(task_id t) const {
+    return done_[checked(t)];
   }
-  /// Starts `t` and the rest of its together group at once (all or none).
+
+  /// pending -> executing. Finish-before-start: throws `hulk::invalid_argument` when `t` is
+  /// not pending or a predecessor has not finished. Starts `t` alone, even when it has
+  /// pending together partners (use `mark_group_executing` to start them with it).
+  void mark_executing(task_id t) {
+    require_startable(t, "mark_executing");
+    set_state(t.index(), task_state::executing);
+  }
+  /// Starts `t` and the pending members of its together group at once (all or none):
+  /// `pending_together_group(t)`. Members already executing or finished (the partners of a
+  /// reopened task) are left as they are. Throws when `t` is not pending or a member
+  /// cannot start.
   void mark_group_executing(task_id t) {
-    for (task_id u : together_group(t)) require_startable(u);
-    for (task_id u : together_group(t)) {
-      states_[u.index()] = task_state::executing;
-      graph_[u.index()].state = task_state::executing;
+    const std::size_t i = checked(t, "mark_group_executing");
+    if (states_[i] != task_state::pending) {
+      throw detail::transition_error(
+          "mark_group_executing", describe(t), states_[i],
+          "mark_group_executing takes a pending task and its pending together partners to "
+          "executing");
     }
+    require_startable(t, "mark_group_executing");  // so that the message names t first
+    const std::vector<task_id> members = pending_together_group(t);
+    for (task_id u : members) require_startable(u, "mark_group_executing");
+    for (task_id u : members) set_state(u.index(), task_state::executing);
   }
   /// executing -> finished. Throws `hulk::invalid_argument` when `t` is not executing.
   void mark_finished(task_id t) {
-    if (states_[checked(t)] != task_state::executing) {
-      throw invalid_argument("task_graph::mark_finished: " + describe(t) + " is " +
-                             std::string(to_string(states_[t.index()])) + ", not executing");
+    const std::size_t i = checked(t, "mark_finished");
+    if (states_[i] != task_state::executing) {
+      throw detail::transition_error("mark_finished", describe(t), states_[i],
+                                     "mark_finished takes an executing task to finished");
     }
-    states_[t.index()] = task_state::finished;
-    graph_[t.index()].state = task_state::finished;
-    const auto it = std::lower_bound(unfinished_.begin(), unfinished_.end(), t);
-    unfinished_.erase(it);
+    set_state(i, task_state::finished);
+    unfinished_.erase(std::lower_bound(unfinished_.begin(), unfinished_.end(), t));
+  }
+  /// executing -> pending: the task goes back to the assignment (paper, Sec. III-C.1,
+  /// replanning condition III: the local coordination of its subteam returned infeasible, or
+  /// the subteam lost agents the task needs). Executing tasks are otherwise not preempted.
+  /// The subtasks done so far stay done. Only `t` changes: its together partners keep their
+  /// states (the group started together; `t` restarts on its own, see
+  /// `pending_together_group`), and its successors, pending since `t` never finished, stay
+  /// pending and are no longer ready. Throws `hulk::invalid_argument` when `t` is not
+  /// executing.
+  void reopen(task_id t) {
+    const std::size_t i = checked(t, "reopen");
+    if (states_[i] != task_state::executing) {
+      throw detail::transition_error("reopen", describe(t), states_[i],
+                                     "reopen takes an executing task back to pending");
+    }
+    set_state(i, task_state::pending);
+  }
+  /// pending or executing -> failed, with `reason` (e.g. "no capable agents left"), kept in
+  /// `failure_reason(t)`. A failed task never finishes, so the failure cascades to a
+  /// fixpoint: every pending task that must (transitively) start after a failed one fails
+  /// ("depends on failed task 'name' (id N)", naming `t` for the tasks after `t`), and so
+  /// does every pending member of the together group of a failed task ("starts together
+  /// with failed task ..."). Executing tasks other than `t` are untouched: an executing
+  /// partner keeps running. Returns the ids of the tasks it failed: `t` first, then by
+  /// increasing id. Throws `hulk::invalid_argument` when `t` is finished, failed or
+  /// cancelled, or `reason` is empty.
+  std::vector<task_id> fail(task_id t, std::string reason) {
+    const std::size_t i = checked(t, "fail");
+    if (states_[i] != task_state::pending && states_[i] != task_state::executing) {
+      throw detail::transition_error("fail", describe(t), states_[i],
+                                     "fail takes a pending or executing task to failed");
+    }
+    if (reason.empty()) {
+      throw invalid_argument("task_graph::fail: failing " + describe(t) +
+                             " needs a reason, but the reason is empty");
+    }
+    const std::vector<detail::cascade_entry> cascade =
+        detail::failure_cascade(t, states_, succs_, groups_);
+    std::vector<std::string> reasons;
+    reasons.reserve(cascade.size());
+    reasons.push_back(std::move(reason));
+    for (std::size_t k = 1; k < cascade.size(); ++k) {
+      reasons.push_back((cascade[k].cause == detail::failure_cause::depends_on
+                             ? "depends on failed task "
+                             : "starts together with failed task ") +
+                        describe(cascade[k].because));
+    }
+    std::vector<task_id> failed;
+    failed.reserve(cascade.size());
+    for (const auto& e : cascade) failed.push_back(e.task);
+    std::sort(failed.begin() + 1, failed.end());
+    std::vector<task_id> by_id = failed;
+    std::sort(by_id.begin(), by_id.end());
+    std::vector<task_id> rest = unfinished_without(by_id);
+    // Commit: nothing below throws.
+    for (std::size_t k = 0; k < cascade.size(); ++k) {
+      set_state(cascade[k].task.index(), task_state::failed);
+      reasons_[cascade[k].task.index()] = std::move(reasons[k]);
+    }
+    unfinished_.swap(rest);
+    return failed;
+  }
+  /// Cancels mission `m`: its pending tasks become cancelled; its executing ones finished
+  /// (`executing_policy::finish`) or cancelled (`executing_policy::abort`); finished,
+  /// failed and cancelled ones stay. Returns the ids whose state changed, by increasing id;
+  /// cancelling a mission with nothing pending or executing changes nothing and returns
+  /// none. Throws `hulk::invalid_argument` for an unknown mission.
+  std::vector<task_id> cancel_mission(hulk::mission_id m, executing_policy policy) {
+    const auto& ids = checked_mission(m, "cancel_mission");
+    std::vector<task_id> changed;
+    for (task_id u : ids) {
+      const task_state s = states_[u.index()];
+      if (s == task_state::pending || s == task_state::executing) changed.push_back(u);
+    }
+    std::sort(changed.begin(), changed.end());
+    std::vector<task_id> rest = unfinished_without(changed);
+    // Commit: nothing below throws.
+    for (task_id u : changed) {
+      const bool finish =
+          states_[u.index()] == task_state::executing && policy == executing_policy::finish;
+      set_state(u.index(), finish ? task_state::finished : task_state::cancelled);
+    }
+    unfinished_.swap(rest);
+    return changed;
+  }
+  /// Records that subtask `s` of the executing task `t` is done (idempotent). Subtask ids
+  /// are the caller's (e.g. indices into `task_spec::subtasks`); the graph does not check
+  /// them against the payload, whose subtask list may be an estimate that grows on
+  /// detection (Sec. III-B, static unknown tasks). Throws `hulk::invalid_argument` when `t`
+  /// is not executing or `s` is invalid.
+  void mark_subtask_done(task_id t, hulk::subtask_id s) {
+    const std::size_t i = checked(t, "mark_subtask_done");
+    if (states_[i] != task_state::executing) {
+      throw detail::transition_error("mark_subtask_done", describe(t), states_[i],
+                                     "subtask progress is recorded only on an executing task");
+    }
+    if (!s.valid()) {
+      throw invalid_argument("task_graph::mark_subtask_done: invalid subtask id for " +
+                             describe(t));
+    }
+    std::vector<hulk::subtask_id>& done = done_[i];
+    const auto at = std::lower_bound(done.begin(), done.end(), s);
+    if (at == done.end() || *at != s) done.insert(at, s);
   }
 
   /// The Boost.Graph view (vertex descriptor == task id index), for Boost algorithms.
   [[nodiscard]] const graph_type& graph() const noexcept { return graph_; }
 
-  /// Graphviz: one cluster per mission, boxes coloured by state, solid `before` edges,
-  /// dashed undirected `together` edges.
+  /// Graphviz: one cluster per mission, boxes coloured by state (pending white, executing
+  /// gold, finished palegreen, failed salmon with the reason as tooltip, cancelled grey),
+  /// solid `before` edges, dashed undirected `together` edges.
   void write_dot(std::ostream& os) const {
     os << "digraph task_graph {\n  rankdir=LR;\n  node [shape=box, style=filled];\n";
     for (const auto& [m, ids] : tasks_of_) {
@@ -334,11 +526,9 @@ class task_graph {
       for (task_id t : ids) {
         const task_state s = states_[t.index()];
         os << "    t" << t.value() << " [label=\"" << escaped(name(t).empty() ? "task" : name(t))
-           << "\\n#" << t.value() << "\", fillcolor="
-           << (s == task_state::pending     ? "white"
-               : s == task_state::executing ? "gold"
-                                            : "palegreen")
-           << "];\n";
+           << "\\n#" << t.value() << "\", fillcolor=" << dot_colour(s);
+        if (s == task_state::failed) os << ", tooltip=\"" << escaped(reasons_[t.index()]) << '"';
+        os << "];\n";
       }
       os << "  }\n";
     }
@@ -361,12 +551,23 @@ class task_graph {
   }
 
  private:
-  std::size_t checked(task_id t) const {
+  std::size_t checked(task_id t, std::string_view op = {}) const {
     if (!contains(t)) {
-      throw invalid_argument("task_graph: unknown task id " +
-                             (t.valid() ? std::to_string(t.value()) : std::string("(invalid)")));
+      throw invalid_argument(
+          (op.empty() ? std::string("task_graph") : "task_graph::" + std::string(op)) +
+          ": unknown task id " +
+          (t.valid() ? std::to_string(t.value()) : std::string("(invalid)")) + " (the graph has " +
+          std::to_string(states_.size()) + " tasks)");
     }
     return t.index();
+  }
+  const std::vector<task_id>& checked_mission(hulk::mission_id m, std::string_view op) const {
+    const auto it = tasks_of_.find(m);
+    if (it == tasks_of_.end()) {
+      throw invalid_argument("task_graph::" + std::string(op) + ": unknown mission " +
+                             (m.valid() ? std::to_string(m.value()) : std::string("(invalid)")));
+    }
+    return it->second;
   }
   std::string describe(task_id t) const {
     const std::string& n = graph_[t.index()].name;
@@ -381,15 +582,45 @@ class task_graph {
     }
     return out;
   }
-  void require_startable(task_id t) const {
-    if (states_[checked(t)] != task_state::pending) {
-      throw invalid_argument("task_graph::mark_executing: " + describe(t) + " is " +
-                             std::string(to_string(states_[t.index()])) + ", not pending");
+  static constexpr std::string_view dot_colour(task_state s) noexcept {
+    switch (s) {
+      case task_state::pending:
+        return "white";
+      case task_state::executing:
+        return "gold";
+      case task_state::finished:
+        return "palegreen";
+      case task_state::failed:
+        return "salmon";
+      case task_state::cancelled:
+        return "grey";
     }
-    for (task_id p : preds_[t.index()]) {
+    return "white";
+  }
+  void set_state(std::size_t i, task_state s) noexcept {
+    states_[i] = s;
+    graph_[i].state = s;
+  }
+  // unfinished_ minus `removed` (sorted): built before a commit, swapped in by it.
+  std::vector<task_id> unfinished_without(const std::vector<task_id>& removed) const {
+    std::vector<task_id> out;
+    out.reserve(unfinished_.size());
+    std::set_difference(unfinished_.begin(), unfinished_.end(), removed.begin(), removed.end(),
+                        std::back_inserter(out));
+    return out;
+  }
+  void require_startable(task_id t, std::string_view op) const {
+    const std::size_t i = checked(t, op);
+    if (states_[i] != task_state::pending) {
+      throw detail::transition_error(op, describe(t), states_[i],
+                                     std::string(op) + " takes a pending task to executing");
+    }
+    for (task_id p : preds_[i]) {
       if (states_[p.index()] != task_state::finished) {
-        throw invalid_argument("task_graph::mark_executing: " + describe(t) +
-                               " cannot start before its predecessor " + describe(p) + " finishes");
+        throw invalid_argument("task_graph::" + std::string(op) + ": " + describe(t) +
+                               " is pending but cannot start before its predecessor " +
+                               describe(p) + ", which is " +
+                               std::string(to_string(states_[p.index()])) + ", finishes");
       }
     }
   }
@@ -419,6 +650,8 @@ class task_graph {
   std::vector<std::vector<task_id>> preds_;
   std::vector<std::vector<task_id>> succs_;
   std::vector<std::vector<task_id>> groups_;
+  std::vector<std::string> reasons_;                 // failure reasons, empty unless failed
+  std::vector<std::vector<hulk::subtask_id>> done_;  // done subtasks, sorted
   std::vector<task_id> unfinished_;
   std::map<hulk::mission_id, std::vector<task_id>> tasks_of_;
 };

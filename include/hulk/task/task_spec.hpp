@@ -77,6 +77,17 @@ struct task_traits {
   {
     return t.kind;
   }
+  /// Optional (paper eq. 1: eta_m belongs to the task): the task's own duration function,
+  /// from a member function `duration_function()` or a data member `eta`. Tasks without
+  /// one use the caller's global duration function (`duration_function_of`).
+  static decltype(auto) duration_function(const T& t)
+    requires requires { t.duration_function(); } || requires { t.eta; }
+  {
+    if constexpr (requires { t.duration_function(); })
+      return t.duration_function();
+    else
+      return (t.eta);
+  }
   /// Calls f(required, action_index, location) for each (known or estimated) subtask.
   template <class F>
   static void for_each_subtask(const T& t, F&& f)
@@ -100,5 +111,15 @@ concept Task = requires(const T& t) {
   { task_traits<T>::kind(t) } -> std::convertible_to<task_kind>;
   task_traits<T>::for_each_subtask(t, [](std::size_t, std::size_t, const auto&) {});
 };
+
+/// The duration function of `task`: its own (`task_traits<T>::duration_function`) when it
+/// has one, otherwise `fallback`.
+template <class T, class F>
+[[nodiscard]] decltype(auto) duration_function_of(const T& task, const F& fallback) {
+  if constexpr (requires { task_traits<T>::duration_function(task); })
+    return task_traits<T>::duration_function(task);
+  else
+    return (fallback);
+}
 
 }  // namespace hulk

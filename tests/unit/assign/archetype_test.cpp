@@ -23,14 +23,21 @@ TEST(AssignArchetypes, PlanRunsOnArchetypes) {
     entries[i].task = &tasks[i];
   }
   entries[2].before = {hulk::task_id{0u}};
-  const auto r = hulk::assign::plan(entries, agents, hulk::archetypes::duration_function{}, 0.0, 1,
-                                    {.horizon = 3}, {}, hulk::archetypes::navigation{});
+  hulk::assign::assignment_problem<task, agent, hulk::archetypes::duration_function, hulk::archetypes::navigation> p;
+  p.num_actions = 1;
+  p.tasks = entries;
+  p.agents = agents;
+  const auto r = hulk::assign::plan(p, {.search = {.horizon = 3}});
   ASSERT_EQ(r.status, hulk::status::optimal);
   EXPECT_EQ(r.chosen.num_tasks(), 3u);
-  // Each task needs one agent of action 0; every archetype agent has it; three subteams.
+  // Each task needs one agent of action 0; every archetype agent has it. Agents without ids
+  // get their index.
   std::size_t members = 0;
-  for (const auto& s : r.formation.subteams) members += s.size();
-  EXPECT_GE(members, r.chosen.subteams.size());
+  for (const auto& s : r.subteams) {
+    members += s.members.size();
+    for (const auto& m : s.members) EXPECT_LT(m.agent.value(), 3u);
+  }
+  EXPECT_GE(members, r.subteams.size());
 }
 
 }  // namespace

@@ -12,16 +12,35 @@ using hulk::action_id;
 using hulk::agent_id;
 using hulk::capability_set;
 using hulk::task_id;
+using hulk::team_id;
 using agent = hulk::basic_agent<2>;
 using task = hulk::task_spec<2>;
 using entry = hulk::assign::task_entry<task>;
+using problem = hulk::assign::assignment_problem<task, agent>;
 
 struct instance {
   std::vector<agent> agents;
   std::vector<task> tasks;  // stable storage: entries point into it
   std::vector<entry> entries;
+  std::vector<agent_id> unavailable;
+  std::vector<hulk::assign::active_subteam> subteams;
   hulk::saturating_duration eta{{2.0, 3.0, 4.0}};
   std::size_t num_actions = 3;
+  hulk::time_point now = 0.0;
+
+  /// The problem view over this instance (valid while the instance lives and is unchanged).
+  [[nodiscard]] problem view() const {
+    problem p;
+    p.now = now;
+    p.num_actions = num_actions;
+    p.tasks = entries;
+    p.agents = agents;
+    p.unavailable = unavailable;
+    p.subteams = subteams;
+    p.first_new_team = team_id{100u};
+    p.eta = eta;
+    return p;
+  }
 };
 
 /// The paper's three agent types: A {perception, delivery}, B {perception, grasping},
@@ -44,22 +63,26 @@ inline instance random_instance(std::mt19937& rng, int num_tasks, int num_agents
   for (int i = 0; i < num_agents; ++i) {
     agent a;
     a.id = agent_id{i};
-    a.pos = Eigen::Vector2d(ux(rng), uy(rng));
+    const double x = ux(rng), y = uy(rng);
+    a.pos = Eigen::Vector2d(x, y);
     a.free_pos = a.pos;
     a.caps = type_caps(type(rng));
     a.speed = unit(rng) < 0.3 ? 1.0 : 1.5;
     if (unit(rng) < 0.25) {  // busy until later, somewhere else
       a.free_at = 5.0 * unit(rng);
-      a.free_pos = Eigen::Vector2d(ux(rng), uy(rng));
+      const double fx = ux(rng), fy = uy(rng);
+      a.free_pos = Eigen::Vector2d(fx, fy);
     }
     in.agents.push_back(a);
   }
   in.tasks.resize(static_cast<std::size_t>(num_tasks));
   for (int t = 0; t < num_tasks; ++t) {
     task& tk = in.tasks[static_cast<std::size_t>(t)];
-    tk.name = "t";  // (not "t" + to_string: g++ 12 -Wrestrict false positive)
-    tk.name += std::to_string(t);
-    tk.area.center = Eigen::Vector2d(ux(rng), uy(rng));
+    // (push_back, not "t" + to_string or = "t": g++ 12 -Wrestrict false positives at -O3)
+    tk.name.push_back('t');
+    tk.name.append(std::to_string(t));
+    const double x = ux(rng), y = uy(rng);
+    tk.area.center = Eigen::Vector2d(x, y);
     tk.kind = unit(rng) < 0.3 ? hulk::task_kind::static_unknown : hulk::task_kind::static_known;
     const int ns = nsub(rng);
     for (int j = 0; j < ns; ++j) {
@@ -122,6 +145,27 @@ inline instance random_instance(std::mt19937& rng, int num_tasks, int num_agents
     }
   }
   return in;
+}
+
+/// Turns each executing task into an existing subteam of 1..3 of the agents (those not in
+/// another subteam), busy until the task's expected end.
+inline void add_existing_subteams(std::mt19937& rng, instance& in) {
+  std::vector<char> used(in.agents.size(), 0);
+  unsigned next = 0;
+  for (const auto& e : in.entries) {
+    if (e.state != hulk::assign::task_state::executing) continue;
+    hulk::assign::active_subteam s;
+    s.id = team_id{next++};
+    s.executing = e.id;
+    const int want = 1 + static_cast<int>(rng() % 3);
+    for (int tries = 0; tries < 20 && static_cast<int>(s.members.size()) < want; ++tries) {
+      const std::size_t i = rng() % in.agents.size();
+      if (used[i]) continue;
+      used[i] = 1;
+      s.members.push_back(in.agents[i].id);
+    }
+    if (!s.members.empty()) in.subteams.push_back(s);
+  }
 }
 
 }  // namespace assign_fixture

@@ -1,0 +1,173 @@
+#pragma once
+/// @file
+/// Can a node of the assignment search be formed? (Alg. 1 runs the subteam formation of
+/// Sec. III-A.3 on its best assignment; an assignment no formation can serve is useless.)
+///
+/// A node's subteams each need their capacity covered by distinct usable agents that can
+/// reach the subteam's first new region (finite eq. 9 arrival); an extended existing
+/// subteam keeps its members (they count for it and for nobody else) and must be able to
+/// take them to its next region. The answer is exactly formation's feasibility with no
+/// deadline, decided on groups of interchangeable agents (team/detail/groups.hpp): first by
+/// a role flow (sufficient under covering: every role formation covers; exact under
+/// roles), then, under covering only if the flow falls short, by the group MILP.
+///
+/// Formability is monotone along the search tree (a child adds a subteam, raises a
+/// capacity, or extends an existing subteam, which pins its members): once a node cannot
+/// be formed, no descendant can, so the search prunes it. Answers are cached by the node's
+/// multiset of (existing subteam, first task, requirement).
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+#include <vector>
+
+#include "hulk/assign/detail/problem.hpp"
+#include "hulk/core/capacity.hpp"
+#include "hulk/core/units.hpp"
+#include "hulk/team/detail/flow.hpp"
+#include "hulk/team/detail/covering.hpp"
+#include "hulk/team/detail/groups.hpp"
+
+namespace hulk::assign::detail {
+
+/// One subteam of a node, as formability sees it.
+struct demand {
+  int existing = -1;  ///< Existing subteam index, or -1 for a new subteam
+  int first = -1;     ///< Its first new task (search index)
+  capacity_vector req{};  ///< The largest requirement over its new tasks (eq. 6)
+  friend bool operator<(const demand& a, const demand& b) {
+    for (std::size_t q = 0; q < max_capacity_actions; ++q)
+      if (a.req[q] != b.req[q]) return a.req[q] < b.req[q];
+    return std::tie(a.existing, a.first) < std::tie(b.existing, b.first);
+  }
+};
+
+template <class P>
+class formability_oracle {
+ public:
+  explicit formability_oracle(const search_problem<P>& p) : p_(p) {}
+
+  /// True when the subteams `d` can be formed at once. `d` is reordered.
+  bool formable(std::vector<demand>& d) {
+    std::sort(d.begin(), d.end());
+    key_.clear();
+    for (const demand& x : d) {
+      key_.append(reinterpret_cast<const char*>(&x.existing), sizeof x.existing);
+      key_.append(reinterpret_cast<const char*>(&x.first), sizeof x.first);
+      for (std::size_t a = 0; a < p_.num_actions; ++a) {
+        key_.push_back(static_cast<char>(x.req[a] & 0xffu));
+        key_.push_back(static_cast<char>(x.req[a] >> 8));
+      }
+    }
+    const auto it = cache_.find(key_);
+    if (it != cache_.end()) return it->second;
+    ++checks_;
+    const bool ok = decide(d);
+    cache_.emplace(key_, ok);
+    return ok;
+  }
+  [[nodiscard]] std::size_t checks() const noexcept { return checks_; }
+
+ private:
+  [[nodiscard]] double arrival(std::size_t row, int task) const {
+    return p_.arrival(static_cast<Eigen::Index>(row), task);
+  }
+
+  bool decide(const std::vector<demand>& d) {
+    const std::size_t nk = d.size(), na = p_.num_actions;
+    const bool covering = p_.semantics == team::formation_semantics::covering;
+    std::vector<int> pinned_to(p_.agents.size(), -1);
+    std::vector<capacity_vector> need(nk);
+    std::vector<std::uint64_t> short_of(nk, 0);
+    for (std::size_t k = 0; k < nk; ++k) {
+      need[k] = d[k].req;
+      if (d[k].existing >= 0) {
+        const auto& s = p_.subteams[static_cast<std::size_t>(d[k].existing)];
+        for (std::size_t r : s.members) {
+          if (!(arrival(r, d[k].first) < infinity)) return false;  // a member cannot follow
+          pinned_to[r] = static_cast<int>(k);
+        }
+        if (covering)
+          for (std::size_t a = 0; a < na; ++a)
+            need[k][a] = need[k][a] > s.members_cap[a] ? static_cast<capacity_vector::value_type>(need[k][a] - s.members_cap[a]) : 0;
+      }
+      short_of[k] = team::detail::mask_of(need[k], na);
+    }
+    // Groups: (capabilities, subteams it may serve). Under covering pinned members are
+    // already counted; under roles they may serve their own subteam only.
+    std::map<std::vector<std::uint64_t>, std::size_t> index;
+    std::vector<team::detail::agent_group> groups;
+    const std::size_t words = (nk + 63) / 64;
+    std::vector<std::uint64_t> key(words + 1);
+    for (std::size_t r = 0; r < p_.agents.size(); ++r) {
+      if (covering && pinned_to[r] >= 0) continue;
+      const std::uint64_t caps = p_.agents[r].caps.mask();
+      std::fill(key.begin(), key.end(), 0);
+      key[0] = caps;
+      bool any = false;
+      for (std::size_t k = 0; k < nk; ++k) {
+        if (pinned_to[r] >= 0 && pinned_to[r] != static_cast<int>(k)) continue;
+        if ((caps & short_of[k]) == 0 || !(arrival(r, d[k].first) < infinity)) continue;
+        key[1 + k / 64] |= std::uint64_t{1} << (k % 64);
+        any = true;
+      }
+      if (!any) continue;
+      auto [it, fresh] = index.emplace(key, groups.size());
+      if (fresh) {
+        team::detail::agent_group g;
+        g.caps = caps;
+        g.cost.assign(nk, infinity);
+        for (std::size_t k = 0; k < nk; ++k)
+          if (((key[1 + k / 64] >> (k % 64)) & 1u) != 0) g.cost[k] = 0.0;
+        groups.push_back(std::move(g));
+      }
+      groups[it->second].agents.push_back(r);
+    }
+    if (role_flow(groups, need, short_of, nk)) return true;
+    if (!covering) return false;
+    team::detail::group_problem gp;
+    gp.num_actions = na;
+    gp.num_subteams = nk;
+    gp.groups = std::move(groups);
+    gp.at_least = need;
+    gp.at_most.assign(nk, {});
+    gp.limited.assign(nk, 0);
+    gp.useful = short_of;
+    return team::detail::solve_groups(gp, team::detail::group_objective::feasibility).status == hulk::status::optimal;
+  }
+
+  /// source -> group (its size) -> (k, a) for a it can do and k it may serve -> sink (need).
+  bool role_flow(const std::vector<team::detail::agent_group>& groups, const std::vector<capacity_vector>& need,
+                 const std::vector<std::uint64_t>& short_of, std::size_t nk) const {
+    const std::size_t na = p_.num_actions, source = 0, sink = 1, g0 = 2, s0 = 2 + groups.size();
+    long total = 0;
+    for (std::size_t k = 0; k < nk; ++k)
+      for (std::size_t a = 0; a < na; ++a) total += need[k][a];
+    if (total == 0) return true;
+    team::detail::network net(s0 + nk * na);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      net.add(source, g0 + g, static_cast<long>(groups[g].agents.size()), 0.0);
+      for (std::size_t k = 0; k < nk; ++k) {
+        if (!(groups[g].cost[k] < infinity)) continue;
+        const std::uint64_t m = groups[g].caps & short_of[k];
+        for (std::size_t a = 0; a < na; ++a)
+          if (((m >> a) & 1u) != 0) net.add(g0 + g, s0 + k * na + a, static_cast<long>(groups[g].agents.size()), 0.0);
+      }
+    }
+    for (std::size_t k = 0; k < nk; ++k)
+      for (std::size_t a = 0; a < na; ++a)
+        if (need[k][a] > 0) net.add(s0 + k * na + a, sink, need[k][a], 0.0);
+    return net.max_flow(source, sink) == total;
+  }
+
+  const search_problem<P>& p_;
+  std::unordered_map<std::string, bool> cache_;
+  std::string key_;
+  std::size_t checks_ = 0;
+};
+
+}  // namespace hulk::assign::detail
