@@ -12,7 +12,6 @@ foreach(_kind unit property)
       if(TARGET ${_name})
         target_compile_definitions(${_name} PRIVATE
           HULK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-          HULK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
           # Under ASan + UBSan (-O1, ~30x slower) the slowest randomized tests run the same
           # code paths on a quarter of their cases; the Release run keeps every case.
           HULK_TEST_CASE_DIVISOR=$<IF:$<BOOL:${HULK_SANITIZE}>,4,1>)

@@ -7,7 +7,7 @@ Usage:
 Without files, the script runs milp_generate (examples/milp_generate) to write the seeded
 benchmark set (dense LPs, 0-1 knapsacks, multi-dimensional knapsacks, set covers, min-max
 robot-to-subteam assignments) and compares on those. With files or folders (e.g.
-../shared/milp/instances) it compares on those instead.
+tests/data/milp_instances) it compares on those instead.
 
 For each instance it runs `milp_solve FILE [--time-limit S]` and `cbc FILE [-max] [-sec S]
 -solve -quit`, each --repeats times (default 3; a run that does not end optimal is not
@@ -37,7 +37,7 @@ Options:
 Examples:
   cmake --build build/rel --target milp_solve milp_generate
   python3 bench/milp/cbc_compare.py
-  python3 bench/milp/cbc_compare.py --time-limit 60 ../shared/milp/instances
+  python3 bench/milp/cbc_compare.py --time-limit 60 tests/data/milp_instances
 
 Standard library only.
 """

@@ -117,8 +117,8 @@ TEST(MilpProperty, OptimumDoesNotDependOnSettings) {
 // declared a node cut off from a drifted objective. The settings that showed it, and two
 // that did not, must agree and lie above the LP bound.
 TEST(MilpProperty, Blend2OptimumIsTheSameUnderEverySetting) {
-  const std::string file = std::string(HULK_SHARED_DIR) + "/milp/instances/blend2.mps";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no shared instance " << file;
+  const std::string file = std::string(HULK_TEST_DATA_DIR) + "/milp_instances/blend2.mps";
+  if (!std::filesystem::exists(file)) GTEST_FAIL() << "missing test data " << file;
   if (HULK_TEST_CASE_DIVISOR > 1) GTEST_SKIP() << "seconds per solve in Release; minutes here";
   const model m = read_mps_file(file);
   model relaxed = m;

@@ -754,7 +754,7 @@ TEST(MpsWrite, FeatureFilesRoundTrip) {
   }
 }
 
-// ---- the shared benchmark instances (structure only; their optima live elsewhere) --------
+// ---- the netlib / MIPLIB benchmark instances in tests/data/milp_instances (structure only) --
 
 struct instance_counts {
   const char* file;
@@ -785,11 +785,10 @@ const instance_counts shared_instances[] = {
     {"vtp.base.mps", 198, 203, 0, 908},    {"woodinfe.mps", 35, 89, 0, 140},
 };
 
-std::string shared_instance_dir() { return std::string(HULK_SHARED_DIR) + "/milp/instances"; }
+std::string shared_instance_dir() { return std::string(HULK_TEST_DATA_DIR) + "/milp_instances"; }
 
 TEST(MpsSharedInstances, AllThirtySixReadWithTheirStructuralCounts) {
-  if (!std::filesystem::is_directory(shared_instance_dir()))
-    GTEST_SKIP() << "no shared instances at " << shared_instance_dir();
+  ASSERT_TRUE(std::filesystem::is_directory(shared_instance_dir())) << "missing test data " << shared_instance_dir();
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(shared_instance_dir()))
     files += entry.path().extension() == ".mps";
@@ -809,8 +808,7 @@ TEST(MpsSharedInstances, AllThirtySixReadWithTheirStructuralCounts) {
 }
 
 TEST(MpsSharedInstances, ObjectiveIsTheFirstNRowEvenWhenNotTheFirstRow) {
-  if (!std::filesystem::is_directory(shared_instance_dir()))
-    GTEST_SKIP() << "no shared instances at " << shared_instance_dir();
+  ASSERT_TRUE(std::filesystem::is_directory(shared_instance_dir())) << "missing test data " << shared_instance_dir();
   // boeing2 declares two G rows before its objective OBJECTIV.
   const model m = read_mps_file(shared_instance_dir() + "/boeing2.mps");
   EXPECT_EQ(m.objective_name, "OBJECTIV");
@@ -819,8 +817,7 @@ TEST(MpsSharedInstances, ObjectiveIsTheFirstNRowEvenWhenNotTheFirstRow) {
 }
 
 TEST(MpsSharedInstances, EachRoundTripsThroughTheWriter) {
-  if (!std::filesystem::is_directory(shared_instance_dir()))
-    GTEST_SKIP() << "no shared instances at " << shared_instance_dir();
+  ASSERT_TRUE(std::filesystem::is_directory(shared_instance_dir())) << "missing test data " << shared_instance_dir();
   for (const instance_counts& c : shared_instances) {
     const model m = read_mps_file(shared_instance_dir() + "/" + c.file);
     EXPECT_TRUE(same_model(m, read_string(write_string(m)))) << c.file;
@@ -828,8 +825,7 @@ TEST(MpsSharedInstances, EachRoundTripsThroughTheWriter) {
 }
 
 TEST(MpsSharedInstances, FixedFormatReadingAgreesWhereTheFileIsFixed) {
-  if (!std::filesystem::is_directory(shared_instance_dir()))
-    GTEST_SKIP() << "no shared instances at " << shared_instance_dir();
+  ASSERT_TRUE(std::filesystem::is_directory(shared_instance_dir())) << "missing test data " << shared_instance_dir();
   for (const char* file : {"adlittle.mps", "boeing2.mps", "flugpl.mps", "pp08a.mps"}) {
     const std::string path = shared_instance_dir() + "/" + file;
     EXPECT_TRUE(

@@ -49,7 +49,30 @@ struct demand {
 template <class P>
 class formability_oracle {
  public:
-  explicit formability_oracle(const search_problem<P>& p) : p_(p) {}
+  /// Groups the usable agents once into classes with the same capabilities, the same
+  /// existing subteam (or none) and the same set of reachable task regions.
+  explicit formability_oracle(const search_problem<P>& p) : p_(p) {
+    const std::size_t nt = p.tasks.size();
+    words_ = (nt + 63) / 64;
+    std::map<std::vector<std::uint64_t>, std::size_t> index;
+    std::vector<std::uint64_t> key(words_ + 2);
+    for (std::size_t r = 0; r < p.agents.size(); ++r) {
+      std::fill(key.begin(), key.end(), 0);
+      key[0] = p.agents[r].caps.mask();
+      key[1] = static_cast<std::uint64_t>(p.agents[r].existing + 1);
+      for (std::size_t t = 0; t < nt; ++t)
+        if (p.arrival(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) < infinity)
+          key[2 + t / 64] |= std::uint64_t{1} << (t % 64);
+      auto [it, fresh] = index.emplace(key, classes_.size());
+      if (fresh) classes_.push_back({key[0], p.agents[r].existing, {key.begin() + 2, key.end()}, {}});
+      classes_[it->second].rows.push_back(r);
+    }
+    members_reach_.assign(p.subteams.size(), std::vector<char>(nt, 1));
+    for (std::size_t k = 0; k < p.subteams.size(); ++k)
+      for (std::size_t r : p.subteams[k].members)
+        for (std::size_t t = 0; t < nt; ++t)
+          if (!(p.arrival(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) < infinity)) members_reach_[k][t] = 0;
+  }
 
   /// True when the subteams `d` can be formed at once. `d` is reordered.
   bool formable(std::vector<demand>& d) {
@@ -73,59 +96,59 @@ class formability_oracle {
   [[nodiscard]] std::size_t checks() const noexcept { return checks_; }
 
  private:
-  [[nodiscard]] double arrival(std::size_t row, int task) const {
-    return p_.arrival(static_cast<Eigen::Index>(row), task);
+  struct agent_class {
+    std::uint64_t caps;
+    int existing;
+    std::vector<std::uint64_t> reach;  ///< Bit t: every agent of the class can reach task t
+    std::vector<std::size_t> rows;
+  };
+
+  [[nodiscard]] static bool reaches(const agent_class& c, int task) {
+    return ((c.reach[static_cast<std::size_t>(task) / 64] >> (static_cast<std::size_t>(task) % 64)) & 1u) != 0;
   }
 
   bool decide(const std::vector<demand>& d) {
     const std::size_t nk = d.size(), na = p_.num_actions;
     const bool covering = p_.semantics == team::formation_semantics::covering;
-    std::vector<int> pinned_to(p_.agents.size(), -1);
+    std::vector<int> extended_as(p_.subteams.size(), -1);
     std::vector<capacity_vector> need(nk);
     std::vector<std::uint64_t> short_of(nk, 0);
     for (std::size_t k = 0; k < nk; ++k) {
       need[k] = d[k].req;
       if (d[k].existing >= 0) {
-        const auto& s = p_.subteams[static_cast<std::size_t>(d[k].existing)];
-        for (std::size_t r : s.members) {
-          if (!(arrival(r, d[k].first) < infinity)) return false;  // a member cannot follow
-          pinned_to[r] = static_cast<int>(k);
-        }
-        if (covering)
+        const auto e = static_cast<std::size_t>(d[k].existing);
+        if (!members_reach_[e][static_cast<std::size_t>(d[k].first)]) return false;  // a member cannot follow
+        extended_as[e] = static_cast<int>(k);
+        if (covering) {
+          const auto& have = p_.subteams[e].members_cap;
           for (std::size_t a = 0; a < na; ++a)
-            need[k][a] = need[k][a] > s.members_cap[a] ? static_cast<capacity_vector::value_type>(need[k][a] - s.members_cap[a]) : 0;
+            need[k][a] = need[k][a] > have[a] ? static_cast<capacity_vector::value_type>(need[k][a] - have[a]) : 0;
+        }
       }
       short_of[k] = team::detail::mask_of(need[k], na);
     }
-    // Groups: (capabilities, subteams it may serve). Under covering pinned members are
-    // already counted; under roles they may serve their own subteam only.
-    std::map<std::vector<std::uint64_t>, std::size_t> index;
+    // Groups: (capabilities, subteams it may serve). Under covering the members of extended
+    // subteams are already counted; under roles they may serve their own subteam only.
     std::vector<team::detail::agent_group> groups;
-    const std::size_t words = (nk + 63) / 64;
-    std::vector<std::uint64_t> key(words + 1);
-    for (std::size_t r = 0; r < p_.agents.size(); ++r) {
-      if (covering && pinned_to[r] >= 0) continue;
-      const std::uint64_t caps = p_.agents[r].caps.mask();
-      std::fill(key.begin(), key.end(), 0);
-      key[0] = caps;
+    for (const agent_class& c : classes_) {
+      const int own = c.existing >= 0 ? extended_as[static_cast<std::size_t>(c.existing)] : -1;
+      if (covering && own >= 0) continue;
+      std::vector<double> cost(nk, infinity);
       bool any = false;
       for (std::size_t k = 0; k < nk; ++k) {
-        if (pinned_to[r] >= 0 && pinned_to[r] != static_cast<int>(k)) continue;
-        if ((caps & short_of[k]) == 0 || !(arrival(r, d[k].first) < infinity)) continue;
-        key[1 + k / 64] |= std::uint64_t{1} << (k % 64);
+        if (own >= 0 && own != static_cast<int>(k)) continue;
+        if ((c.caps & short_of[k]) == 0 || !reaches(c, d[k].first)) continue;
+        cost[k] = 0.0;
         any = true;
       }
       if (!any) continue;
-      auto [it, fresh] = index.emplace(key, groups.size());
-      if (fresh) {
-        team::detail::agent_group g;
-        g.caps = caps;
-        g.cost.assign(nk, infinity);
-        for (std::size_t k = 0; k < nk; ++k)
-          if (((key[1 + k / 64] >> (k % 64)) & 1u) != 0) g.cost[k] = 0.0;
-        groups.push_back(std::move(g));
+      auto g = std::find_if(groups.begin(), groups.end(),
+                            [&](const team::detail::agent_group& x) { return x.caps == c.caps && x.cost == cost; });
+      if (g == groups.end()) {
+        groups.push_back({c.caps, {}, std::move(cost)});
+        g = groups.end() - 1;
       }
-      groups[it->second].agents.push_back(r);
+      g->agents.insert(g->agents.end(), c.rows.begin(), c.rows.end());
     }
     if (role_flow(groups, need, short_of, nk)) return true;
     if (!covering) return false;
@@ -165,6 +188,9 @@ class formability_oracle {
   }
 
   const search_problem<P>& p_;
+  std::size_t words_ = 0;
+  std::vector<agent_class> classes_;
+  std::vector<std::vector<char>> members_reach_;
   std::unordered_map<std::string, bool> cache_;
   std::string key_;
   std::size_t checks_ = 0;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numeric>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -33,6 +34,8 @@ class searcher {
     end_.assign(n, 0.0);
     lb_end_.assign(n, 0.0);
     macro_assigned_.assign(p.macros.size(), 0);
+    memo_.assign(n, 0.0);
+    stamp_.assign(n, 0);
     for (std::size_t k = 0; k < p.subteams.size(); ++k) {
       subteam s;
       s.existing = static_cast<int>(k);
@@ -182,7 +185,7 @@ class searcher {
       if (assigned_[static_cast<std::size_t>(t)]) continue;
       const auto& tk = task(t);
       if (std::max(base, tk.static_lb_end) >= best) break;
-      const double e = end_bound(t);
+      const double e = stamp_[static_cast<std::size_t>(t)] == bound_round_ ? memo_[static_cast<std::size_t>(t)] : end_bound(t);
       if (!std::isfinite(e)) continue;
       const double w = tk.profile.total_work;
       if (works_.size() < r) {
@@ -229,10 +232,13 @@ class searcher {
   /// them). Infinite when fewer than r tasks can still be placed.
   double remaining_end_bound(std::size_t r) const {
     heap_.clear();
+    ++bound_round_;  // end bounds computed here are reused by `lower_bound`
     for (int t : static_order_) {
       if (assigned_[static_cast<std::size_t>(t)]) continue;
       if (heap_.size() == r && task(t).static_lb_end >= heap_.front()) break;
       const double e = end_bound(t);
+      memo_[static_cast<std::size_t>(t)] = e;
+      stamp_[static_cast<std::size_t>(t)] = bound_round_;
       if (heap_.size() < r) {
         heap_.push_back(e);
         std::push_heap(heap_.begin(), heap_.end());
@@ -249,10 +255,10 @@ class searcher {
   /// Places macro m with member i in subteam targets[i] (an index == subs_.size() or above
   /// opens new subteams in order). Returns false (changing nothing) if eq. (7), the number of
   /// subteams or the per-subteam task limit breaks.
-  bool place(int m, const std::vector<int>& targets, undo& u) {
+  bool place(int m, std::span<const int> targets, undo& u) {
     const auto& members = p_.macros[static_cast<std::size_t>(m)];
     u.macro = m;
-    u.targets = targets;
+    u.targets.assign(targets.begin(), targets.end());
     u.old_num_subs = subs_.size();
     u.old_open = open_;
     u.old_used = used_;
@@ -371,7 +377,8 @@ class searcher {
   /// Every way to put the members of a macro into distinct subteams: existing ones
   /// (extended or not), or new ones opened in member order (new subteams are
   /// interchangeable).
-  void placements(int m, std::vector<std::vector<int>>& out) const {
+  /// `out` holds the placements one after the other, one subteam per member each.
+  void placements(int m, std::vector<int>& out) const {
     out.clear();
     const std::size_t g = p_.macros[static_cast<std::size_t>(m)].size();
     const int existing = static_cast<int>(subs_.size());
@@ -379,7 +386,7 @@ class searcher {
     std::vector<char> used(static_cast<std::size_t>(existing), 0);
     auto rec = [&](auto&& self, std::size_t i, int opened) -> void {
       if (i == g) {
-        out.push_back(cur);
+        out.insert(out.end(), cur.begin(), cur.end());
         return;
       }
       for (int k = 0; k < existing; ++k) {
@@ -426,12 +433,12 @@ class searcher {
     ++stats_.nodes_expanded;
     struct child {
       int macro;
-      std::vector<int> targets;
+      std::size_t targets;  // offset into `pool`
       double lb;
       double key;  // visiting order
     };
     std::vector<child> children;
-    std::vector<std::vector<int>> options;
+    std::vector<int> options, pool;
     undo u;
     // A task can only be in a leaf that beats the limit if its standalone end plus the least
     // possible progress term does (see `least_progress_`).
@@ -449,7 +456,9 @@ class searcher {
         continue;
       }
       placements(m, options);
-      for (auto& targets : options) {
+      const std::size_t g = p_.macros[static_cast<std::size_t>(m)].size();
+      for (std::size_t o = 0; o < options.size(); o += g) {
+        const std::span<const int> targets(options.data() + o, g);
         bool dead = false;
         for (std::size_t i = 0; i < targets.size() && !dead; ++i) {
           const std::size_t k = static_cast<std::size_t>(targets[i]);
@@ -474,7 +483,8 @@ class searcher {
             const double progress = std::max(p_.pending_work - assigned_work_, 0.0) / p_.fleet_size;
             // (Kept even with an infinite bound: without an incumbent nothing is pruned, so
             // that the deepest reachable nodes are found when depth H_eff is out of reach.)
-            children.push_back({m, targets, lb, bms + progress});
+            children.push_back({m, pool.size(), lb, bms + progress});
+            pool.insert(pool.end(), targets.begin(), targets.end());
           }
         }
         unplace(u);
@@ -487,12 +497,13 @@ class searcher {
       if (a.key != b.key) return a.key < b.key;
       if (a.lb != b.lb) return a.lb < b.lb;
       if (a.macro != b.macro) return a.macro < b.macro;
-      return a.targets < b.targets;
+      return a.targets < b.targets;  // generation order
     });
     parent_end_.clear();
     for (const child& c : children) {
       if (stopped_) return;
-      const double lim = prune_limit(c);
+      const std::span<const int> targets(pool.data() + c.targets, p_.macros[static_cast<std::size_t>(c.macro)].size());
+      const double lim = prune_limit(c.macro, targets);
       if (std::isfinite(lim) && c.lb >= lim) {
         ++stats_.nodes_pruned;
         if constexpr (requires(node_pruned_event e) { obs.on_node_pruned(e); }) {
@@ -500,7 +511,7 @@ class searcher {
         }
         continue;
       }
-      place(c.macro, c.targets, u);
+      place(c.macro, targets, u);
       dfs(stop, obs);
       unplace(u);
     }
@@ -517,16 +528,15 @@ class searcher {
 
   /// The value a child's bound must beat: the keep_best-th best leaf, and with exact_per_k
   /// the worst best among the subteam counts still reachable.
-  template <class Child>
-  [[nodiscard]] double prune_limit(const Child& c) const {
+  [[nodiscard]] double prune_limit(int macro, std::span<const int> targets) const {
     double limit = ranked_.size() >= std::max<std::size_t>(opt_.keep_best, 1) ? ranked_.back().xi : infinity;
     if (opt_.exact_per_k) {
       // Subteam counts reachable below the child: from its count to its count plus the
       // tasks still to place.
       std::size_t k_now = open_;
-      for (int k : c.targets)
+      for (int k : targets)
         if (static_cast<std::size_t>(k) >= subs_.size() || subs_[static_cast<std::size_t>(k)].length == 0) ++k_now;
-      const std::size_t placed = p_.macros[static_cast<std::size_t>(c.macro)].size();
+      const std::size_t placed = p_.macros[static_cast<std::size_t>(macro)].size();
       const std::size_t k_max = std::min(max_subteams_, k_now + (depth_target_ - depth_ - placed));
       double worst = -infinity;
       for (std::size_t k = k_now; k <= k_max; ++k) worst = std::max(worst, best_per_k_[k]);
@@ -590,7 +600,9 @@ class searcher {
   double assigned_work_ = 0.0;
   std::vector<int> static_order_, work_order_;
   double least_progress_ = 0.0;
-  mutable std::vector<double> heap_, works_;
+  mutable std::vector<double> heap_, works_, memo_;
+  mutable std::vector<std::size_t> stamp_;
+  mutable std::size_t bound_round_ = 0;
   std::vector<double> parent_end_;
   std::vector<demand> demands_;
   std::vector<assignment> ranked_;
