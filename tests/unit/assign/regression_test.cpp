@@ -234,4 +234,41 @@ TEST(AssignRegression, GraphEntriesNeedARealExpectedEnd) {
   EXPECT_GE(p.subteams[0].schedule.start[0], 12.0);
 }
 
+// Point 8: a task's own duration function (paper eq. 1: eta_m belongs to the task) is used
+// instead of the global one.
+struct timed_task : task {
+  hulk::saturating_duration eta{{20.0, 30.0, 40.0}};  // ten times slower than the global one
+};
+static_assert(hulk::Task<timed_task>);
+
+TEST(AssignRegression, TasksCarryTheirOwnDurationFunction) {
+  std::vector<timed_task> tasks(2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    tasks[i].area.center = Eigen::Vector2d(3.0 + double(i), 0);
+    tasks[i].subtasks = {{1, action_id{0u}, tasks[i].area.center}};
+  }
+  tasks[1].eta = hulk::saturating_duration({2.0});  // as the global one
+  std::vector<hulk::assign::task_entry<timed_task>> entries(2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    entries[i].id = task_id{i};
+    entries[i].task = &tasks[i];
+  }
+  std::vector<agent> agents{make_agent(0, capability_set{action_id{0u}}, {0, 0}),
+                            make_agent(1, capability_set{action_id{0u}}, {0, 0})};
+  hulk::assign::assignment_problem<timed_task, agent> p;
+  p.num_actions = 1;
+  p.tasks = entries;
+  p.agents = agents;
+  p.eta = hulk::saturating_duration({2.0});
+  const auto r = hulk::assign::assign_tasks(p, {.horizon = 2, .max_subteams = 2});
+  ASSERT_EQ(r.status, hulk::status::optimal);
+  double slow = 0, fast = 0;
+  for (const auto& s : r.best.subteams)
+    for (std::size_t l = 0; l < s.tasks.size(); ++l)
+      (s.tasks[l] == task_id{0u} ? slow : fast) = s.end[l] - s.start[l];
+  const double tau = 0.905 * 3.0 / 1.5;
+  EXPECT_NEAR(slow, 20.0 + tau, 1e-9);
+  EXPECT_NEAR(fast, 2.0 + tau, 1e-9);
+}
+
 }  // namespace
