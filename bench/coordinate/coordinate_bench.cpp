@@ -1,6 +1,8 @@
 // Planning time per call of the three local coordination strategies (paper, Sec. III-B), in
 // wall-clock time per call (the benchmark's time unit), on seeded SCENARIO.md instances:
 //   BM_Routing/<agents>/<subtasks>      case 1: a full collaborative-routing plan
+//   BM_RoutingAgentAware/<agents>/<subtasks>  the same under an agent-aware navigation model
+//                                       (one leg table per agent instead of one per speed)
 //   BM_Exploration/<agents>/<subtasks>  case 2: mean time of the rolling-batch replans of a
 //                                       whole episode (manual time), worst call as a counter
 //   BM_Coalition/<agents>/<targets>     case 3: a coalition update after a capture
@@ -10,6 +12,8 @@
 
 #include <hulk/coordinate.hpp>
 #include <hulk/sim.hpp>
+
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <cstddef>
@@ -21,22 +25,36 @@ namespace co = hulk::coordinate;
 namespace sim = hulk::sim;
 using world = sim::world<hulk::saturating_duration, 2>;
 
-struct setup {
-  world w{};
-  sim::placed_scenario placed{};
-  sim::problem_buffers<2> buf{};
-  [[nodiscard]] world::problem_type view() { return w.view(placed.task, placed.subteam, buf); }
+// An agent-aware model: odd agents drive on a street grid, even ones go straight.
+struct street_grid {
+  hulk::duration travel_time(const co::agent_state<2>& a, const Eigen::Vector2d& p,
+                             const Eigen::Vector2d& q) const {
+    const double d = a.id.value() % 2 == 1 ? (q - p).cwiseAbs().sum() : (q - p).norm();
+    return d / a.speed;
+  }
 };
 
-void place(setup& s, sim::scenario_task kind, std::size_t agents, std::size_t subtasks,
+template <class World = world>
+struct setup {
+  World w{};
+  sim::placed_scenario placed{};
+  typename World::buffers_type buf{};
+  [[nodiscard]] typename World::problem_type view() {
+    return w.view(placed.task, placed.subteam, buf);
+  }
+};
+
+template <class World>
+void place(setup<World>& s, sim::scenario_task kind, std::size_t agents, std::size_t subtasks,
            std::uint64_t seed) {
   const auto sc = sim::make_local_scenario(
       {.kind = kind, .agents = agents, .subtasks = subtasks, .seed = seed});
   s.placed = sim::place(s.w, sc);
 }
 
-void BM_Routing(benchmark::State& state) {
-  setup s;
+template <class World>
+void routing_bench(benchmark::State& state) {
+  setup<World> s;
   place(s, sim::scenario_task::delivery, static_cast<std::size_t>(state.range(0)),
         static_cast<std::size_t>(state.range(1)), 11);
   const auto p = s.view();
@@ -51,12 +69,17 @@ void BM_Routing(benchmark::State& state) {
   state.counters["gap"] = r.gap;
   state.counters["evaluations"] = static_cast<double>(strategy.last_solution().evaluations);
 }
+void BM_Routing(benchmark::State& state) { routing_bench<world>(state); }
+void BM_RoutingAgentAware(benchmark::State& state) {
+  routing_bench<sim::world<hulk::saturating_duration, 2, street_grid>>(state);
+}
 BENCHMARK(BM_Routing)
     ->Args({25, 13})
     ->Args({25, 20})
     ->Args({50, 30})
     ->Args({100, 60})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RoutingAgentAware)->Args({25, 13})->Args({100, 60})->Unit(benchmark::kMillisecond);
 
 // Each iteration runs a whole seeded episode and reports, as its time, the mean planning
 // time per planning call of that episode (manual time); the counters add the worst call.
@@ -66,7 +89,7 @@ void BM_Exploration(benchmark::State& state) {
   double calls = 0.0, worst = 0.0, makespan = 0.0, complete = 0.0;
   std::uint64_t seed = 12;
   for (auto _ : state) {
-    setup e;
+    setup<> e;
     place(e, sim::scenario_task::surveillance, agents, subtasks, seed++);
     co::sec_exploration strategy;
     const auto run = sim::run_local(e.w, e.placed.task, e.placed.subteam, strategy);
@@ -88,7 +111,7 @@ BENCHMARK(BM_Exploration)
     ->Unit(benchmark::kMillisecond);
 
 void BM_Coalition(benchmark::State& state) {
-  setup s;
+  setup<> s;
   place(s, sim::scenario_task::capture, static_cast<std::size_t>(state.range(0)),
         static_cast<std::size_t>(state.range(1)), 13);
   co::dynamic_coalition_formation<2> strategy;
@@ -121,7 +144,7 @@ BENCHMARK(BM_Coalition)
     ->Unit(benchmark::kMillisecond);
 
 void BM_CoalitionFromScratch(benchmark::State& state) {
-  setup s;
+  setup<> s;
   place(s, sim::scenario_task::capture, static_cast<std::size_t>(state.range(0)),
         static_cast<std::size_t>(state.range(1)), 13);
   const auto p = s.view();

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Umbrella header of the sim module: the headless world (agents, tasks, sensing, moving
-/// targets, failures, fixed-step clock) and the runner of one subteam on one task.
+/// Umbrella header of the sim module: the headless world (agents moved by the fleet's
+/// navigation model, the user's agent objects, tasks, sensing, moving targets, failures,
+/// fixed-step clock) and the runner of one subteam on one task.
 
 #include "hulk/sim/random.hpp"
 #include "hulk/sim/runner.hpp"

@@ -36,7 +36,9 @@ struct by_agent {
     return (q - p).lpNorm<1>() / a.speed;
   }
 };
-// Checked with the dimension the algorithms call it with: a 2-D model for 3-D agents fails.
+// Checked with the agent's own position type, the one the algorithms call it with. (Eigen's
+// fixed-size vectors convert implicitly, so a 2-D model taking Vector2d still satisfies the
+// concept for 3-D agents; the mismatch fails to compile where the model is called.)
 struct planar_only {
   double travel_time(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double v) const { return (q - p).norm() / v; }
 };
@@ -78,7 +80,6 @@ static_assert(!hulk::NavigationModel<no_travel_time>);
 static_assert(hulk::NavigationModel<by_agent, hulk::basic_agent<2>>);
 static_assert(!hulk::NavigationModel<by_agent, hulk::basic_agent<3>>);
 static_assert(hulk::NavigationModel<planar_only, hulk::basic_agent<2>>);
-static_assert(!hulk::NavigationModel<planar_only, hulk::basic_agent<3>>);
 static_assert(hulk::NavigationModel<hulk::straight_line_navigation, hulk::basic_agent<3>>);
 static_assert(hulk::NavigationModel<hulk::archetypes::navigation, hulk::archetypes::agent>);
 

@@ -9,7 +9,8 @@
 /// coalitions are disjoint and each agent only decides its next target. Only agents capable
 /// of a_j may join coalition j, which holds at most n_j + `max_extra_agents` members.
 ///
-/// Utility. With m = |C_j|, n = n_j, travel time tau_ij = |x_i - s_j(t)| / v_i:
+/// Utility. With m = |C_j|, n = n_j, travel time tau_ij = T_nav(x_i, s_j(t)) of agent i under
+/// the problem's navigation model (|x_i - s_j(t)| / v_i for straight lines):
 ///
 ///     v_j(m) = w (m / n)^p                          for m <= n   (p > 1: completing pays)
 ///     v_j(m) = w (1 + g (1 - r^(m - n)))            for m > n    (saturating surplus)
@@ -35,6 +36,10 @@
 /// finite set of schemes. The search is centralised here; KS-COAL distributes the same
 /// moves over local communication.
 ///
+/// An agent is capable of a target when it can perform a_j and its navigation model can bring
+/// it there (tau_ij < infinity). Every entry is timed max(now, not_before): the executor
+/// starts no capture before it (agents may follow their target meanwhile).
+///
 /// Agents in a started capture and its target are frozen (no one leaves or joins: subtasks
 /// being executed are not preempted). The scheme is recomputed when a subtask completes, an
 /// agent fails, or a started capture is interrupted (Sec. III-B), warm-started from the
@@ -50,6 +55,8 @@
 #include <utility>
 #include <vector>
 
+#include "hulk/coordinate/concepts.hpp"
+#include "hulk/coordinate/navigation.hpp"
 #include "hulk/coordinate/types.hpp"
 #include "hulk/core/error.hpp"
 #include "hulk/core/status.hpp"
@@ -297,7 +304,7 @@ class chain_search {
 
 /// The case-3 strategy (DCF): each live agent gets one entry, the target of its coalition
 /// (the executor follows the moving target); void agents get none. Models
-/// `CoordinationStrategy`.
+/// `CoordinationStrategy` for every navigation model and user agent type of the problem.
 template <int Dim = 2>
 class dynamic_coalition_formation {
  public:
@@ -305,20 +312,23 @@ class dynamic_coalition_formation {
   dynamic_coalition_formation() = default;
   explicit dynamic_coalition_formation(coalition_options options) : opt_(std::move(options)) {}
 
-  template <DurationFunction F>
-  [[nodiscard]] coordination_result<Dim> plan(const local_problem<F, Dim>& p) {
+  template <DurationFunction F, class Nav, class Data>
+  requires LocalNavigationModel<Nav, Dim, Data>
+  [[nodiscard]] coordination_result<Dim> plan(const local_problem<F, Dim, Nav, Data>& p) {
     target_of_.assign(p.agents.size(), subtask_id{});
     return reform(p);
   }
 
-  template <DurationFunction F>
-  [[nodiscard]] coordination_result<Dim> update(const local_problem<F, Dim>& p,
+  template <DurationFunction F, class Nav, class Data>
+  requires LocalNavigationModel<Nav, Dim, Data>
+  [[nodiscard]] coordination_result<Dim> update(const local_problem<F, Dim, Nav, Data>& p,
                                                 std::span<const event> events) {
     if (target_of_.size() != p.agents.size()) return plan(p);
     bool again = false;
     for (const event& e : events)
       again = again || e.kind == event_kind::subtask_done || e.kind == event_kind::agent_failed ||
-              e.kind == event_kind::subtask_interrupted || e.kind == event_kind::subtask_detected;
+              e.kind == event_kind::subtask_interrupted || e.kind == event_kind::subtask_detected ||
+              e.kind == event_kind::goal_unreachable;
     if (opt_.reform_interval > 0.0 &&
         p.now - last_reform_ >= opt_.reform_interval - opt_.time_tolerance)
       again = true;
@@ -346,36 +356,48 @@ class dynamic_coalition_formation {
   [[nodiscard]] const std::vector<subtask_id>& scheme() const noexcept { return target_of_; }
 
  private:
-  template <DurationFunction F>
-  static bool all_done(const local_problem<F, Dim>& p) {
+  template <class Problem>
+  static bool all_done(const Problem& p) {
     return std::all_of(p.subtasks.begin(), p.subtasks.end(),
                        [](const subtask_state<Dim>& s) { return s.phase == subtask_phase::done; });
   }
 
-  template <DurationFunction F>
-  coordination_result<Dim> reform(const local_problem<F, Dim>& p) {
+  template <class Problem>
+  coordination_result<Dim> reform(const Problem& p) {
     stopwatch watch;
     coordination_result<Dim> out;
     out.status = hulk::status::feasible;
+    const char* who = "dynamic coalition formation";
+    detail::check_problem(p, who);
+    const detail::navigation_ref<typename Problem::navigation_model> nav(p.nav, who);
     agents_.clear();
     targets_.clear();
     std::vector<std::size_t> target_index;  // problem subtask index per instance target
     for (std::size_t a = 0; a < p.agents.size(); ++a)
       if (p.agents[a].alive) agents_.push_back(a);
+    const std::size_t N = agents_.size();
+    std::vector<double> travel;  // target x agent while the targets are collected
+    std::vector<double> row(N);
     for (std::size_t q = 0; q < p.subtasks.size(); ++q) {
       const subtask_state<Dim>& s = p.subtasks[q];
       if (s.phase == subtask_phase::done) continue;
       std::size_t capable = 0;
-      for (std::size_t a : agents_) capable += p.agents[a].caps.contains(s.action) ? 1 : 0;
+      for (std::size_t i = 0; i < N; ++i) {
+        const auto& ag = p.agents[agents_[i]];
+        row[i] = ag.caps.contains(s.action) ? travel_time_of(nav.get(), ag, ag.pos, s.location)
+                                            : infinity;
+        capable += row[i] < infinity ? 1 : 0;
+      }
       if (capable < s.required) {
         out.unservable.push_back(s.id);
         continue;
       }
       targets_.push_back(s.id);
       target_index.push_back(q);
+      travel.insert(travel.end(), row.begin(), row.end());
     }
     if (!out.unservable.empty()) out.status = hulk::status::infeasible;
-    const std::size_t N = agents_.size(), T = targets_.size();
+    const std::size_t T = targets_.size();
     inst_ = coalition_instance{};
     inst_.num_agents = N;
     inst_.num_targets = T;
@@ -387,11 +409,7 @@ class dynamic_coalition_formation {
       inst_.required.push_back(std::max<std::size_t>(1, s.required));
       inst_.capacity.push_back(inst_.required.back() + opt_.max_extra_agents);
       inst_.frozen_target[j] = s.phase == subtask_phase::in_progress ? 1 : 0;
-      for (std::size_t i = 0; i < N; ++i) {
-        const agent_state<Dim>& ag = p.agents[agents_[i]];
-        if (ag.caps.contains(s.action))
-          inst_.travel[i * T + j] = (ag.pos - s.location).norm() / ag.speed;
-      }
+      for (std::size_t i = 0; i < N; ++i) inst_.travel[i * T + j] = travel[j * N + i];
     }
     std::vector<std::size_t> initial(N, void_coalition);
     for (std::size_t i = 0; i < N; ++i) {
@@ -416,7 +434,7 @@ class dynamic_coalition_formation {
       if (c != void_coalition) {
         const subtask_state<Dim>& s = p.subtasks[target_index[c]];
         pl.entries.push_back(
-            {.time = p.now, .goal = s.location, .action = s.action, .subtask = s.id});
+            {.time = p.earliest_start(), .goal = s.location, .action = s.action, .subtask = s.id});
       }
       out.plans.push_back(std::move(pl));
     }

@@ -28,8 +28,14 @@
 ///    start, with the exploration points on the way) or else to its first exploration
 ///    point; the agents left without a job take the next batch, and so on. The others wait
 ///    for a later replan (when agents free up), which makes the batches roll. An available
-///    agent left without any job heads to the nearest frontier cell, so no agent idles
-///    while frontiers remain.
+///    agent left without any job heads to the frontier cell it reaches first, so no agent
+///    idles while frontiers remain.
+///  - Travel: every travel time (the batches, the first exploration point, the nearest
+///    frontier) comes from the problem's navigation model; a point or subtask that the model
+///    says an agent cannot reach is never its job. Point spacing stays in metres (it is about
+///    what sensing covers).
+///  - Not-before: no entry is timed before the problem's `not_before` (agents travel, and
+///    sense, on the way, and wait at their first goal).
 ///  - Done when no unexplored region cell remains and every detected subtask is done.
 
 #include <Eigen/Core>
@@ -41,7 +47,9 @@
 #include <utility>
 #include <vector>
 
+#include "hulk/coordinate/concepts.hpp"
 #include "hulk/coordinate/detail/routing_core.hpp"
+#include "hulk/coordinate/navigation.hpp"
 #include "hulk/coordinate/routing.hpp"
 #include "hulk/coordinate/types.hpp"
 #include "hulk/core/error.hpp"
@@ -159,25 +167,29 @@ struct exploration_options {
   routing_options routing{.max_evaluations = 600};
 };
 
-/// The case-2 strategy (SEC, 2-D regions). Models `CoordinationStrategy`.
+/// The case-2 strategy (SEC, 2-D regions). Models `CoordinationStrategy` for every navigation
+/// model and user agent type of the problem.
 class sec_exploration {
  public:
   using options_type = exploration_options;
   sec_exploration() = default;
   explicit sec_exploration(exploration_options options) : opt_(std::move(options)) {}
 
-  template <DurationFunction F>
-  [[nodiscard]] coordination_result<2> plan(const local_problem<F, 2>& p) {
+  template <DurationFunction F, class Nav, class Data>
+  requires LocalNavigationModel<Nav, 2, Data>
+  [[nodiscard]] coordination_result<2> plan(const local_problem<F, 2, Nav, Data>& p) {
     grid_ = exploration_grid(p.area, opt_.cell_size);
     goal_.assign(p.agents.size(), detail::no_index);
     committed_.assign(p.agents.size(), 0);
     assigned_.assign(p.subtasks.size(), 0);
+    teams_.clear();
     sense(p);
     return replan(p, true);
   }
 
-  template <DurationFunction F>
-  [[nodiscard]] coordination_result<2> update(const local_problem<F, 2>& p,
+  template <DurationFunction F, class Nav, class Data>
+  requires LocalNavigationModel<Nav, 2, Data>
+  [[nodiscard]] coordination_result<2> update(const local_problem<F, 2, Nav, Data>& p,
                                               std::span<const event> events) {
     if (goal_.size() != p.agents.size()) return plan(p);
     assigned_.resize(p.subtasks.size(), 0);
@@ -197,6 +209,7 @@ class sec_exploration {
           again = true;
           break;
         case event_kind::agent_failed:
+        case event_kind::goal_unreachable:  // free it, and plan again from where it is
           if (a != detail::no_index) {
             goal_[a] = detail::no_index;
             committed_[a] = 0;
@@ -236,8 +249,11 @@ class sec_exploration {
   [[nodiscard]] const exploration_grid& grid() const noexcept { return grid_; }
 
  private:
-  template <DurationFunction F>
-  static std::size_t agent_index(const local_problem<F, 2>& p, agent_id id) {
+  using vector = Eigen::Vector2d;
+  static constexpr const char* who = "sec_exploration";
+
+  template <class Problem>
+  static std::size_t agent_index(const Problem& p, agent_id id) {
     for (std::size_t a = 0; a < p.agents.size(); ++a)
       if (p.agents[a].id == id) return a;
     return detail::no_index;
@@ -247,8 +263,8 @@ class sec_exploration {
       if (sub == q && agent == a) return true;
     return false;
   }
-  template <DurationFunction F>
-  void release(const local_problem<F, 2>& p, subtask_id id) {
+  template <class Problem>
+  void release(const Problem& p, subtask_id id) {
     for (std::size_t q = 0; q < p.subtasks.size(); ++q) {
       if (p.subtasks[q].id != id) continue;
       assigned_[q] = 0;
@@ -260,232 +276,37 @@ class sec_exploration {
       std::erase_if(teams_, [q](const auto& t) { return t.first == q; });
     }
   }
-  template <DurationFunction F>
-  void sense(const local_problem<F, 2>& p) {
-    for (const agent_state<2>& a : p.agents)
+  template <class Problem>
+  void sense(const Problem& p) {
+    for (const auto& a : p.agents)
       if (a.alive) grid_.sense(a.pos, opt_.sensing_radius);
   }
-  template <DurationFunction F>
-  bool complete(const local_problem<F, 2>& p) const {
+  template <class Problem>
+  bool complete(const Problem& p) const {
     return grid_.complete() &&
            std::all_of(p.subtasks.begin(), p.subtasks.end(),
                        [](const subtask_state<2>& s) { return s.phase == subtask_phase::done; });
   }
 
-  template <DurationFunction F>
-  coordination_result<2> replan(const local_problem<F, 2>& p, bool everyone) {
-    using vector = Eigen::Vector2d;
+  template <class Problem>
+  coordination_result<2> replan(const Problem& p, bool everyone) {
     stopwatch watch;
     coordination_result<2> out;
     out.status = hulk::status::feasible;
     out.replanned = true;
-    if (p.eta == nullptr)
-      throw invalid_argument("sec_exploration: the problem has no duration function");
-
-    // Detected subtasks waiting for a team; those that can never get one make it infeasible.
-    std::vector<std::size_t> waiting;
-    for (std::size_t q = 0; q < p.subtasks.size(); ++q) {
-      const subtask_state<2>& s = p.subtasks[q];
-      if (s.phase != subtask_phase::pending) continue;
-      std::size_t capable = 0;
-      for (const agent_state<2>& a : p.agents) capable += a.alive && a.caps.contains(s.action);
-      if (capable < s.required) {
-        out.unservable.push_back(s.id);
-        continue;
-      }
-      if (!assigned_[q]) waiting.push_back(q);
-    }
-    if (!out.unservable.empty()) out.status = hulk::status::infeasible;
-
+    detail::check_problem(p, who);
+    const detail::navigation_ref<typename Problem::navigation_model> nav(p.nav, who);
+    const std::vector<std::size_t> waiting = waiting_subtasks(p, nav.get(), out);
     std::vector<std::size_t> avail;
     for (std::size_t a = 0; a < p.agents.size(); ++a) {
       if (!p.agents[a].alive || committed_[a]) continue;
       if (everyone || !waiting.empty() || goal_[a] == detail::no_index) avail.push_back(a);
     }
     const std::vector<std::size_t> frontier = grid_.frontier_cells();
-
-    // Exploration points: farthest-point sampling, seeded by the goals already taken.
-    std::vector<std::size_t> points;
-    if (!avail.empty() && !frontier.empty()) {
-      std::vector<double> gap(frontier.size(), infinity);
-      bool seeded = false;
-      for (std::size_t a = 0; a < p.agents.size(); ++a) {
-        if (goal_[a] == detail::no_index || std::find(avail.begin(), avail.end(), a) != avail.end())
-          continue;
-        seeded = true;
-        for (std::size_t f = 0; f < frontier.size(); ++f)
-          gap[f] = std::min(gap[f], (grid_.center(frontier[f]) - grid_.center(goal_[a])).norm());
-      }
-      if (!seeded) {  // start next to the available agents
-        std::size_t first = 0;
-        double best = infinity;
-        for (std::size_t f = 0; f < frontier.size(); ++f)
-          for (std::size_t a : avail) {
-            const double d = (grid_.center(frontier[f]) - p.agents[a].pos).norm();
-            if (d < best) {
-              best = d;
-              first = f;
-            }
-          }
-        points.push_back(frontier[first]);
-        for (std::size_t f = 0; f < frontier.size(); ++f)
-          gap[f] = (grid_.center(frontier[f]) - grid_.center(frontier[first])).norm();
-      }
-      while (points.size() < avail.size()) {
-        std::size_t pick = 0;
-        for (std::size_t f = 1; f < frontier.size(); ++f)
-          if (gap[f] > gap[pick]) pick = f;
-        if (gap[pick] < opt_.point_spacing) break;
-        points.push_back(frontier[pick]);
-        for (std::size_t f = 0; f < frontier.size(); ++f)
-          gap[f] =
-              std::min(gap[f], (grid_.center(frontier[f]) - grid_.center(frontier[pick])).norm());
-      }
-    }
-
-    // Rolling batches: the first holds up to `batch_size` waiting subtasks and the
-    // exploration points; agents it leaves without a job take the next waiting subtasks,
-    // and so on until no agent or no servable subtask is left.
-    std::vector<char> planned(avail.size(), 0);
-    std::vector<std::size_t> queue = waiting;
-    bool first = true;
-    while (true) {
-      std::vector<std::size_t> crew;  // indices into avail
-      for (std::size_t i = 0; i < avail.size(); ++i)
-        if (!planned[i]) crew.push_back(i);
-      if (crew.empty()) break;
-      std::vector<std::size_t> batch;  // problem subtask indices
-      std::vector<detail::routing_job> jobs;
-      std::vector<vector> loc;
-      for (std::size_t q : queue) {
-        if (batch.size() >= opt_.batch_size) break;
-        const subtask_state<2>& s = p.subtasks[q];
-        detail::routing_job job;
-        job.required = std::max<std::size_t>(1, s.required);
-        job.group = action_index(s.action);
-        for (std::size_t c = 0; c < crew.size(); ++c)
-          if (p.agents[avail[crew[c]]].caps.contains(s.action)) job.capable.push_back(c);
-        if (job.capable.size() < job.required) continue;  // wait for busy agents
-        const std::size_t kmax =
-            std::min(job.capable.size(), job.required + opt_.routing.max_extra_agents);
-        for (std::size_t k = job.required; k <= kmax; ++k) {
-          const duration d = (*p.eta)(job.required, action_index(s.action), k);
-          if (!(d > 0.0) || d == infinity)
-            throw invalid_argument("sec_exploration: the duration of subtask " +
-                                   std::to_string(s.id.value()) + " with " + std::to_string(k) +
-                                   " agents is not a positive finite number");
-          job.eta.push_back(d);
-        }
-        batch.push_back(q);
-        loc.push_back(s.location);
-        jobs.push_back(std::move(job));
-      }
-      const std::size_t num_points = first ? points.size() : 0;
-      for (std::size_t m = 0; m < num_points; ++m) {
-        detail::routing_job job;
-        job.required = 1;
-        job.group = max_actions;  // visits take no part in the workload bound
-        for (std::size_t c = 0; c < crew.size(); ++c) job.capable.push_back(c);
-        job.eta.push_back(opt_.visit_duration);
-        loc.push_back(grid_.center(points[m]));
-        jobs.push_back(std::move(job));
-      }
-      first = false;
-      if (jobs.empty()) break;
-      std::vector<vector> start;
-      std::vector<double> ready, speed;
-      for (std::size_t c : crew) {
-        const agent_state<2>& ag = p.agents[avail[c]];
-        start.push_back(ag.free_pos);
-        ready.push_back(std::max(0.0, ag.free_at - p.now));
-        speed.push_back(ag.speed);
-      }
-      const detail::routing_instance in =
-          detail::make_routing_instance<vector>(start, ready, speed, loc, std::move(jobs));
-      const detail::heuristic_outcome h =
-          detail::solve_heuristic(in, {.max_evaluations = opt_.routing.max_evaluations,
-                                       .perturbation_moves = opt_.routing.perturbation_moves,
-                                       .seed = opt_.routing.seed,
-                                       .tolerance = opt_.routing.tolerance});
-      const detail::routing_schedule& sch = h.best;
-
-      // Commit each agent to at most one collaborative subtask per replan: subtasks are
-      // taken by planned start, and one whose team already holds an earlier one waits
-      // for a later batch. Dropping later jobs only lets agents arrive earlier, so every
-      // kept start time stays feasible.
-      std::vector<std::size_t> by_start(in.num_jobs);
-      for (std::size_t j = 0; j < in.num_jobs; ++j) by_start[j] = j;
-      std::stable_sort(by_start.begin(), by_start.end(),
-                       [&](std::size_t x, std::size_t y) { return sch.start[x] < sch.start[y]; });
-      std::vector<std::size_t> collab(crew.size(), detail::no_index);
-      for (std::size_t j : by_start) {
-        if (j >= batch.size()) continue;
-        const std::size_t* team = sch.team.data() + sch.team_offset[j];
-        bool free = true;
-        for (std::size_t m = 0; m < sch.team_size[j]; ++m)
-          free = free && collab[team[m]] == detail::no_index;
-        if (!free) continue;
-        for (std::size_t m = 0; m < sch.team_size[j]; ++m) collab[team[m]] = j;
-      }
-      std::vector<std::vector<std::size_t>> route(crew.size());
-      for (std::size_t j : by_start)
-        for (std::size_t m = 0; m < sch.team_size[j]; ++m)
-          route[sch.team[sch.team_offset[j] + m]].push_back(j);
-      bool progress = false;
-      for (std::size_t c = 0; c < crew.size(); ++c) {
-        const std::size_t a = avail[crew[c]];
-        agent_plan<2> pl;
-        pl.agent = p.agents[a].id;
-        if (collab[c] != detail::no_index) {
-          const std::size_t j = collab[c];
-          for (std::size_t v : route[c])  // the visits on the way
-            if (v >= batch.size() && sch.start[v] < sch.start[j])
-              pl.entries.push_back({.time = p.now + sch.start[v], .goal = loc[v]});
-          const subtask_state<2>& s = p.subtasks[batch[j]];
-          assigned_[batch[j]] = 1;
-          teams_.emplace_back(batch[j], a);
-          committed_[a] = 1;
-          goal_[a] = detail::no_index;
-          pl.entries.push_back({.time = p.now + sch.start[j],
-                                .goal = s.location,
-                                .action = s.action,
-                                .subtask = s.id});
-        } else {
-          std::size_t visit = detail::no_index;
-          for (std::size_t v : route[c])
-            if (v >= batch.size()) {
-              visit = v;
-              break;
-            }
-          if (visit == detail::no_index) continue;  // left for the next batch
-          goal_[a] = points[visit - batch.size()];
-          pl.entries.push_back({.time = p.now + sch.start[visit], .goal = loc[visit]});
-        }
-        planned[crew[c]] = 1;
-        progress = true;
-        out.plans.push_back(std::move(pl));
-      }
-      std::erase_if(queue, [&](std::size_t q) { return assigned_[q] != 0; });
-      if (!progress || queue.empty()) break;
-    }
-    // Agents without a job explore the nearest frontier cell, or stop.
-    for (std::size_t i = 0; i < avail.size(); ++i) {
-      if (planned[i]) continue;
-      const std::size_t a = avail[i];
-      agent_plan<2> pl;
-      pl.agent = p.agents[a].id;
-      goal_[a] = detail::no_index;
-      if (!frontier.empty()) {
-        std::size_t best = frontier.front();
-        for (std::size_t f : frontier)
-          if ((grid_.center(f) - p.agents[a].pos).norm() <
-              (grid_.center(best) - p.agents[a].pos).norm())
-            best = f;
-        goal_[a] = best;
-        pl.entries.push_back({.time = p.now, .goal = grid_.center(best)});
-      }
-      out.plans.push_back(std::move(pl));
-    }
+    const std::vector<std::size_t> points = sample_points(p, nav.get(), avail, frontier);
+    const std::vector<char> planned = plan_batches(p, nav.get(), avail, points, waiting, out);
+    for (std::size_t i = 0; i < avail.size(); ++i)
+      if (!planned[i]) out.plans.push_back(head_to_frontier(p, nav.get(), avail[i], frontier));
     std::erase_if(teams_,
                   [&](const auto& t) { return p.subtasks[t.first].phase == subtask_phase::done; });
     last_status_ = out.status;
@@ -493,6 +314,262 @@ class sec_exploration {
     out.planning_time = watch.elapsed();
     stats_.record(out.planning_time);
     return out;
+  }
+
+  // Detected subtasks waiting for a team; those that too few live agents can perform and
+  // reach make the answer infeasible.
+  template <class Problem, class Nav>
+  std::vector<std::size_t> waiting_subtasks(const Problem& p, const Nav& nav,
+                                            coordination_result<2>& out) const {
+    std::vector<std::size_t> waiting;
+    for (std::size_t q = 0; q < p.subtasks.size(); ++q) {
+      const subtask_state<2>& s = p.subtasks[q];
+      if (s.phase != subtask_phase::pending) continue;
+      std::size_t capable = 0;
+      for (const auto& a : p.agents)
+        capable += a.alive && a.caps.contains(s.action) &&
+                   travel_time_of(nav, a, a.free_pos, s.location) < infinity;
+      if (capable < s.required) {
+        out.unservable.push_back(s.id);
+        continue;
+      }
+      if (!assigned_[q]) waiting.push_back(q);
+    }
+    if (!out.unservable.empty()) out.status = hulk::status::infeasible;
+    return waiting;
+  }
+
+  // Exploration points: farthest-point sampling over the frontier (a spacing in metres, as
+  // sensing covers), seeded by the goals already taken, or else by the frontier cell that an
+  // available agent reaches first.
+  template <class Problem, class Nav>
+  std::vector<std::size_t> sample_points(const Problem& p, const Nav& nav,
+                                         const std::vector<std::size_t>& avail,
+                                         const std::vector<std::size_t>& frontier) const {
+    std::vector<std::size_t> points;
+    if (avail.empty() || frontier.empty()) return points;
+    std::vector<double> gap(frontier.size(), infinity);
+    bool seeded = false;
+    for (std::size_t a = 0; a < p.agents.size(); ++a) {
+      if (goal_[a] == detail::no_index || std::find(avail.begin(), avail.end(), a) != avail.end())
+        continue;
+      seeded = true;
+      for (std::size_t f = 0; f < frontier.size(); ++f)
+        gap[f] = std::min(gap[f], (grid_.center(frontier[f]) - grid_.center(goal_[a])).norm());
+    }
+    if (!seeded) {
+      std::size_t first = 0;
+      double best = infinity;
+      for (std::size_t f = 0; f < frontier.size(); ++f)
+        for (std::size_t a : avail) {
+          const duration t =
+              travel_time_of(nav, p.agents[a], p.agents[a].pos, grid_.center(frontier[f]));
+          if (t < best) {
+            best = t;
+            first = f;
+          }
+        }
+      if (best == infinity) return points;
+      points.push_back(frontier[first]);
+      for (std::size_t f = 0; f < frontier.size(); ++f)
+        gap[f] = (grid_.center(frontier[f]) - grid_.center(frontier[first])).norm();
+    }
+    while (points.size() < avail.size()) {
+      std::size_t pick = 0;
+      for (std::size_t f = 1; f < frontier.size(); ++f)
+        if (gap[f] > gap[pick]) pick = f;
+      if (gap[pick] < opt_.point_spacing) break;
+      points.push_back(frontier[pick]);
+      for (std::size_t f = 0; f < frontier.size(); ++f)
+        gap[f] =
+            std::min(gap[f], (grid_.center(frontier[f]) - grid_.center(frontier[pick])).norm());
+    }
+    return points;
+  }
+
+  // Rolling batches: the first holds up to `batch_size` waiting subtasks and the exploration
+  // points; agents it leaves without a job take the next waiting subtasks, and so on until no
+  // agent or no servable subtask is left. Returns, per available agent, whether it got a job.
+  template <class Problem, class Nav>
+  std::vector<char> plan_batches(const Problem& p, const Nav& nav,
+                                 const std::vector<std::size_t>& avail,
+                                 const std::vector<std::size_t>& points,
+                                 std::vector<std::size_t> queue, coordination_result<2>& out) {
+    std::vector<char> planned(avail.size(), 0);
+    bool first = true;
+    while (true) {
+      std::vector<std::size_t> members, slot;  // problem indices, indices into avail
+      for (std::size_t i = 0; i < avail.size(); ++i)
+        if (!planned[i]) {
+          members.push_back(avail[i]);
+          slot.push_back(i);
+        }
+      if (members.empty()) break;
+      const std::vector<std::size_t> none;
+      const std::vector<char> got =
+          plan_batch(p, nav, detail::make_crew(p, members), first ? points : none, queue, out);
+      first = false;
+      bool progress = false;
+      for (std::size_t c = 0; c < got.size(); ++c)
+        if (got[c]) {
+          planned[slot[c]] = 1;
+          progress = true;
+        }
+      std::erase_if(queue, [&](std::size_t q) { return assigned_[q] != 0; });
+      if (!progress || queue.empty()) break;
+    }
+    return planned;
+  }
+
+  // The jobs of one batch: the first waiting subtasks of `queue` that the crew can serve
+  // (problem subtask indices in `batch`), then the visits of `cells` that one of it can
+  // reach (their cells in `visit_cell`); `loc` holds every job's location.
+  struct batch_jobs {
+    std::vector<std::size_t> batch{}, visit_cell{};
+    std::vector<detail::routing_job> jobs{};
+    std::vector<vector> loc{};
+  };
+  template <class Problem, class Nav>
+  batch_jobs make_batch(const Problem& p, const Nav& nav, const detail::routing_crew<2>& crew,
+                        const std::vector<std::size_t>& cells,
+                        const std::vector<std::size_t>& queue) const {
+    batch_jobs b;
+    for (std::size_t q : queue) {
+      if (b.batch.size() >= opt_.batch_size) break;
+      const subtask_state<2>& s = p.subtasks[q];
+      detail::routing_job job =
+          detail::make_job(p, nav, crew, s, opt_.routing.max_extra_agents, who);
+      if (job.eta.empty()) continue;  // wait for busy agents
+      b.batch.push_back(q);
+      b.loc.push_back(s.location);
+      b.jobs.push_back(std::move(job));
+    }
+    for (std::size_t cell : cells) {
+      detail::routing_job job;
+      job.group = max_actions;  // visits take no part in the workload bound
+      for (std::size_t c = 0; c < crew.members.size(); ++c)
+        if (travel_time_of(nav, p.agents[crew.members[c]], crew.start[c], grid_.center(cell)) <
+            infinity)
+          job.capable.push_back(c);
+      if (job.capable.empty()) continue;
+      job.eta.push_back(opt_.visit_duration);
+      b.visit_cell.push_back(cell);
+      b.loc.push_back(grid_.center(cell));
+      b.jobs.push_back(std::move(job));
+    }
+    return b;
+  }
+
+  // One batch for `crew`: the case-1 heuristic plans the jobs of `make_batch`, then
+  // `commit_batch` keeps what each member does now. Returns, per member, whether it got a job.
+  template <class Problem, class Nav>
+  std::vector<char> plan_batch(const Problem& p, const Nav& nav,
+                               const detail::routing_crew<2>& crew,
+                               const std::vector<std::size_t>& cells,
+                               const std::vector<std::size_t>& queue, coordination_result<2>& out) {
+    batch_jobs b = make_batch(p, nav, crew, cells, queue);
+    if (b.jobs.empty()) return std::vector<char>(crew.members.size(), 0);
+    const detail::routing_instance in =
+        detail::make_instance(p, nav, crew, std::span<const vector>(b.loc), std::move(b.jobs));
+    const detail::heuristic_outcome h =
+        detail::solve_heuristic(in, {.max_evaluations = opt_.routing.max_evaluations,
+                                     .perturbation_moves = opt_.routing.perturbation_moves,
+                                     .seed = opt_.routing.seed,
+                                     .tolerance = opt_.routing.tolerance});
+    return commit_batch(p, crew, b, in, h.best, out);
+  }
+
+  // Each member commits to at most one collaborative subtask (by planned start; later ones
+  // wait for a later batch, which keeps every kept start time feasible, as dropping jobs only
+  // lets agents arrive earlier) with the visits on the way, or else to its first visit.
+  template <class Problem>
+  std::vector<char> commit_batch(const Problem& p, const detail::routing_crew<2>& crew,
+                                 const batch_jobs& b, const detail::routing_instance& in,
+                                 const detail::routing_schedule& sch, coordination_result<2>& out) {
+    const std::size_t C = crew.members.size(), B = b.batch.size();
+    std::vector<char> got(C, 0);
+    std::vector<std::size_t> by_start(in.num_jobs);
+    for (std::size_t j = 0; j < in.num_jobs; ++j) by_start[j] = j;
+    std::stable_sort(by_start.begin(), by_start.end(),
+                     [&](std::size_t x, std::size_t y) { return sch.start[x] < sch.start[y]; });
+    std::vector<std::size_t> collab(C, detail::no_index);
+    for (std::size_t j : by_start) {
+      if (j >= B) continue;
+      const std::size_t* team = sch.team.data() + sch.team_offset[j];
+      bool free = true;
+      for (std::size_t m = 0; m < sch.team_size[j]; ++m)
+        free = free && collab[team[m]] == detail::no_index;
+      if (!free) continue;
+      for (std::size_t m = 0; m < sch.team_size[j]; ++m) collab[team[m]] = j;
+    }
+    std::vector<std::vector<std::size_t>> route(C);
+    for (std::size_t j : by_start)
+      for (std::size_t m = 0; m < sch.team_size[j]; ++m)
+        route[sch.team[sch.team_offset[j] + m]].push_back(j);
+    for (std::size_t c = 0; c < C; ++c) {
+      const std::size_t a = crew.members[c];
+      agent_plan<2> pl;
+      pl.agent = p.agents[a].id;
+      // A kept visit is timed at the agent's arrival along the entries it keeps (dropped jobs
+      // only make it earlier than in the schedule), or at the not-before time.
+      std::size_t prev = detail::no_index;
+      double free = 0.0;
+      auto visit_time = [&](std::size_t v) {
+        const double arrive =
+            prev == detail::no_index ? in.arrival0(c, v) : free + in.leg(c, prev, v);
+        const double start = std::max(arrive, in.not_before);
+        prev = v;
+        free = start + opt_.visit_duration;
+        return p.now + start;
+      };
+      if (collab[c] != detail::no_index) {
+        const std::size_t j = collab[c];
+        for (std::size_t v : route[c])  // the visits on the way
+          if (v >= B && sch.start[v] < sch.start[j])
+            pl.entries.push_back({.time = visit_time(v), .goal = b.loc[v]});
+        const subtask_state<2>& s = p.subtasks[b.batch[j]];
+        assigned_[b.batch[j]] = 1;
+        teams_.emplace_back(b.batch[j], a);
+        committed_[a] = 1;
+        goal_[a] = detail::no_index;
+        pl.entries.push_back({.time = p.now + sch.start[j],
+                              .goal = s.location,
+                              .action = s.action,
+                              .subtask = s.id});
+      } else {
+        const auto v = std::find_if(route[c].begin(), route[c].end(),
+                                    [&](std::size_t job) { return job >= B; });
+        if (v == route[c].end()) continue;  // left for the next batch
+        goal_[a] = b.visit_cell[*v - B];
+        pl.entries.push_back({.time = visit_time(*v), .goal = b.loc[*v]});
+      }
+      got[c] = 1;
+      out.plans.push_back(std::move(pl));
+    }
+    return got;
+  }
+
+  // An available agent left without a job heads to the frontier cell it reaches first (no
+  // entry when it reaches none), arriving no earlier than the not-before time.
+  template <class Problem, class Nav>
+  agent_plan<2> head_to_frontier(const Problem& p, const Nav& nav, std::size_t a,
+                                 const std::vector<std::size_t>& frontier) {
+    const auto& ag = p.agents[a];
+    agent_plan<2> pl;
+    pl.agent = ag.id;
+    goal_[a] = detail::no_index;
+    duration best = infinity;
+    for (std::size_t f : frontier) {
+      const duration t = travel_time_of(nav, ag, ag.pos, grid_.center(f));
+      if (t < best) {
+        best = t;
+        goal_[a] = f;
+      }
+    }
+    if (goal_[a] != detail::no_index)
+      pl.entries.push_back(
+          {.time = std::max(p.now + best, p.not_before), .goal = grid_.center(goal_[a])});
+    return pl;
   }
 
   exploration_options opt_{};

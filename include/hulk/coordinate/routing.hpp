@@ -13,6 +13,9 @@
 ///    with the heuristic's makespan as its upper bound.
 /// The gap is reported against the MILP bound when the MILP ran and otherwise against a
 /// combinatorial lower bound (arrival of the n_j-th capable agent; workload per action set).
+/// Both take their travel times from the problem's navigation model ("the constraints are
+/// formulated according to the navigation model of each agent"), and both start no subtask
+/// before the problem's `not_before`, so the makespan and bound include that wait.
 
 #include <Eigen/Core>
 
@@ -25,9 +28,12 @@
 #include <utility>
 #include <vector>
 
+#include "hulk/coordinate/concepts.hpp"
 #include "hulk/coordinate/detail/routing_core.hpp"
 #include "hulk/coordinate/detail/routing_milp.hpp"
+#include "hulk/coordinate/navigation.hpp"
 #include "hulk/coordinate/types.hpp"
+#include "hulk/core/agent.hpp"
 #include "hulk/core/error.hpp"
 #include "hulk/core/status.hpp"
 #include "hulk/core/stop.hpp"
@@ -89,9 +95,91 @@ struct [[nodiscard]] routing_result {
 
 namespace detail {
 
+/// The routing arrays of some agents of a problem (`members`, problem indices): where and
+/// when each is free, relative to the call, and its travel class (agents of one class share
+/// leg tables: under a speed-only model, those of one maximum speed).
+template <int Dim>
+struct routing_crew {
+  using vector = Eigen::Matrix<double, Dim, 1>;
+  std::vector<std::size_t> members{};
+  std::vector<vector> start{};
+  std::vector<double> ready{};
+  std::vector<std::size_t> travel_class{};
+};
+
+template <class Problem>
+[[nodiscard]] auto make_crew(const Problem& p, std::vector<std::size_t> members) {
+  constexpr int Dim = Problem::dimension;
+  using agent = typename Problem::agent_type;
+  using nav_agent = navigation_agent_t<Dim, typename Problem::agent_data>;
+  routing_crew<Dim> c;
+  c.members = std::move(members);
+  std::vector<double> speeds;
+  for (std::size_t i = 0; i < c.members.size(); ++i) {
+    const agent& a = p.agents[c.members[i]];
+    c.start.push_back(a.free_pos);
+    c.ready.push_back(std::max(0.0, a.free_at - p.now));
+    if constexpr (speed_only_navigation<typename Problem::navigation_model, nav_agent,
+                                        typename agent::vector>) {
+      const double v = agent_traits<nav_agent>::max_speed(navigation_agent(a));
+      const auto it = std::find(speeds.begin(), speeds.end(), v);
+      c.travel_class.push_back(static_cast<std::size_t>(it - speeds.begin()));
+      if (it == speeds.end()) speeds.push_back(v);
+    } else {
+      c.travel_class.push_back(i);
+    }
+  }
+  return c;
+}
+
+/// The routing instance of `jobs` at `location` for `crew`, with the problem's navigation
+/// model and not-before time.
+template <class Problem, class Nav>
+[[nodiscard]] routing_instance make_instance(
+    const Problem& p, const Nav& nav, const routing_crew<Problem::dimension>& crew,
+    std::span<const Eigen::Matrix<double, Problem::dimension, 1>> location,
+    std::vector<routing_job> jobs) {
+  using vector = Eigen::Matrix<double, Problem::dimension, 1>;
+  auto travel = [&](std::size_t i, const vector& from, const vector& to) {
+    return travel_time_of(nav, p.agents[crew.members[i]], from, to);
+  };
+  return make_routing_instance<vector>(crew.start, crew.ready, location, std::move(jobs),
+                                       crew.travel_class, travel,
+                                       std::max(0.0, p.not_before - p.now));
+}
+
+/// The routing job of subtask `s` for `crew`: its capable agents are the members that can
+/// perform a_j and reach s_j; durations for k = n_j .. n_j + max_extra (capped by the capable
+/// agents). When fewer than n_j are capable, the job has no durations. Throws
+/// `hulk::invalid_argument` for a duration that is not positive and finite.
+template <class Problem, class Nav>
+[[nodiscard]] routing_job make_job(const Problem& p, const Nav& nav,
+                                   const routing_crew<Problem::dimension>& crew,
+                                   const subtask_state<Problem::dimension>& s,
+                                   std::size_t max_extra, const char* who) {
+  routing_job job;
+  job.required = std::max<std::size_t>(1, s.required);
+  job.group = action_index(s.action);
+  for (std::size_t i = 0; i < crew.members.size(); ++i) {
+    const auto& a = p.agents[crew.members[i]];
+    if (a.caps.contains(s.action) && travel_time_of(nav, a, crew.start[i], s.location) < infinity)
+      job.capable.push_back(i);
+  }
+  if (job.capable.size() < job.required) return job;
+  const std::size_t kmax = std::min(job.capable.size(), job.required + max_extra);
+  for (std::size_t k = job.required; k <= kmax; ++k) {
+    const duration d = (*p.eta)(job.required, action_index(s.action), k);
+    if (!(d > 0.0) || d == infinity)
+      throw invalid_argument(std::string(who) + ": the duration of subtask " +
+                             std::to_string(s.id.value()) + " with " + std::to_string(k) +
+                             " agents is not a positive finite number");
+    job.eta.push_back(d);
+  }
+  return job;
+}
+
 template <int Dim>
 struct routing_setup {
-  using vector = Eigen::Matrix<double, Dim, 1>;
   std::vector<std::size_t> agent_of{};  ///< instance agent -> problem index
   std::vector<std::size_t> job_of{};    ///< instance job -> problem subtask index
   std::vector<subtask_id> unservable{};
@@ -99,59 +187,45 @@ struct routing_setup {
 };
 
 /// The pending subtasks of `p` and its live agents as a routing instance.
-template <DurationFunction F, int Dim>
-[[nodiscard]] routing_setup<Dim> make_setup(const local_problem<F, Dim>& p, std::size_t max_extra) {
-  using vector = Eigen::Matrix<double, Dim, 1>;
-  if (p.eta == nullptr)
-    throw invalid_argument("collaborative routing: the problem has no duration function");
+template <class Problem, class Nav>
+[[nodiscard]] routing_setup<Problem::dimension> make_setup(const Problem& p, const Nav& nav,
+                                                           std::size_t max_extra) {
+  constexpr int Dim = Problem::dimension;
+  const char* who = "collaborative routing";
+  check_problem(p, who);
   routing_setup<Dim> s;
-  std::vector<vector> start, loc;
-  std::vector<double> ready, speed;
   for (std::size_t a = 0; a < p.agents.size(); ++a) {
-    const agent_state<Dim>& ag = p.agents[a];
+    const auto& ag = p.agents[a];
     if (!ag.alive) continue;
     if (!(ag.speed > 0.0))
       throw invalid_argument("collaborative routing: agent " + std::to_string(ag.id.value()) +
                              " has a non-positive speed");
     s.agent_of.push_back(a);
-    start.push_back(ag.free_pos);
-    ready.push_back(std::max(0.0, ag.free_at - p.now));
-    speed.push_back(ag.speed);
   }
+  const routing_crew<Dim> crew = make_crew(p, s.agent_of);
+  std::vector<Eigen::Matrix<double, Dim, 1>> loc;
   std::vector<routing_job> jobs;
   for (std::size_t q = 0; q < p.subtasks.size(); ++q) {
     const subtask_state<Dim>& st = p.subtasks[q];
     if (st.phase != subtask_phase::pending) continue;
-    routing_job job;
-    job.required = std::max<std::size_t>(1, st.required);
-    job.group = action_index(st.action);
-    for (std::size_t i = 0; i < s.agent_of.size(); ++i)
-      if (p.agents[s.agent_of[i]].caps.contains(st.action)) job.capable.push_back(i);
-    if (job.capable.size() < job.required) {
+    routing_job job = make_job(p, nav, crew, st, max_extra, who);
+    if (job.eta.empty()) {
       s.unservable.push_back(st.id);
       continue;
-    }
-    const std::size_t kmax = std::min(job.capable.size(), job.required + max_extra);
-    for (std::size_t k = job.required; k <= kmax; ++k) {
-      const duration d = (*p.eta)(job.required, action_index(st.action), k);
-      if (!(d > 0.0) || d == infinity)
-        throw invalid_argument("collaborative routing: the duration of subtask " +
-                               std::to_string(st.id.value()) + " with " + std::to_string(k) +
-                               " agents is not a positive finite number");
-      job.eta.push_back(d);
     }
     s.job_of.push_back(q);
     loc.push_back(st.location);
     jobs.push_back(std::move(job));
   }
-  s.instance = make_routing_instance<vector>(start, ready, speed, loc, std::move(jobs));
+  s.instance = make_instance(p, nav, crew, std::span<const Eigen::Matrix<double, Dim, 1>>(loc),
+                             std::move(jobs));
   return s;
 }
 
 /// Per-agent plans and the schedule from a decoded schedule.
-template <DurationFunction F, int Dim>
-void emit_plans(const local_problem<F, Dim>& p, const routing_setup<Dim>& s,
-                const routing_schedule& sch, routing_result<Dim>& out) {
+template <class Problem, int Dim = Problem::dimension>
+void emit_plans(const Problem& p, const routing_setup<Dim>& s, const routing_schedule& sch,
+                routing_result<Dim>& out) {
   const routing_instance& in = s.instance;
   std::vector<std::size_t> by_start(in.num_jobs);
   std::iota(by_start.begin(), by_start.end(), std::size_t{0});
@@ -180,15 +254,20 @@ void emit_plans(const local_problem<F, Dim>& p, const routing_setup<Dim>& s,
 
 }  // namespace detail
 
-/// Plans the pending subtasks of `p` for its live agents (see the file comment). Agents
-/// busy with a started subtask are planned from its end (`free_at`, `free_pos`).
-/// Throws `hulk::invalid_argument` for a missing duration function, a non-positive speed,
-/// or a duration that is not positive and finite for k >= n_j.
-template <DurationFunction F, int Dim>
-[[nodiscard]] routing_result<Dim> solve_routing(const local_problem<F, Dim>& p,
+/// Plans the pending subtasks of `p` for its live agents (see the file comment), with the
+/// travel times of the problem's navigation model and no start before `p.not_before`.
+/// Agents busy with a started subtask are planned from its end (`free_at`, `free_pos`); an
+/// agent the model cannot bring to a subtask is not capable of it. Throws
+/// `hulk::invalid_argument` for a missing duration function or user agent, a non-positive
+/// speed, a duration that is not positive and finite for k >= n_j, or a travel time that is
+/// negative or NaN.
+template <DurationFunction F, int Dim, class Nav, class Data>
+requires LocalNavigationModel<Nav, Dim, Data>
+[[nodiscard]] routing_result<Dim> solve_routing(const local_problem<F, Dim, Nav, Data>& p,
                                                 const routing_options& opt = {}) {
   routing_result<Dim> out;
-  detail::routing_setup<Dim> s = detail::make_setup(p, opt.max_extra_agents);
+  const detail::navigation_ref<Nav> nav(p.nav, "collaborative routing");
+  detail::routing_setup<Dim> s = detail::make_setup(p, nav.get(), opt.max_extra_agents);
   const detail::routing_instance& in = s.instance;
   out.unservable = s.unservable;
 
@@ -254,9 +333,10 @@ template <DurationFunction F, int Dim>
   return out;
 }
 
-/// The case-1 strategy: plans once, and again when an agent fails or a started subtask is
-/// interrupted (the remaining pending subtasks, from the agents' current states).
-/// Models `CoordinationStrategy`.
+/// The case-1 strategy: plans once, and again when an agent fails, a started subtask is
+/// interrupted or the executor finds a goal unreachable (the remaining pending subtasks, from
+/// the agents' current states). Models `CoordinationStrategy` for every navigation model and
+/// user agent type of the problem.
 template <int Dim = 2>
 class collaborative_routing {
  public:
@@ -264,8 +344,9 @@ class collaborative_routing {
   collaborative_routing() = default;
   explicit collaborative_routing(routing_options options) : opt_(std::move(options)) {}
 
-  template <DurationFunction F>
-  [[nodiscard]] coordination_result<Dim> plan(const local_problem<F, Dim>& p) {
+  template <DurationFunction F, class Nav, class Data>
+  requires LocalNavigationModel<Nav, Dim, Data>
+  [[nodiscard]] coordination_result<Dim> plan(const local_problem<F, Dim, Nav, Data>& p) {
     stopwatch watch;
     last_ = solve_routing(p, opt_);
     coordination_result<Dim> out;
@@ -282,11 +363,13 @@ class collaborative_routing {
     return out;
   }
 
-  template <DurationFunction F>
-  [[nodiscard]] coordination_result<Dim> update(const local_problem<F, Dim>& p,
+  template <DurationFunction F, class Nav, class Data>
+  requires LocalNavigationModel<Nav, Dim, Data>
+  [[nodiscard]] coordination_result<Dim> update(const local_problem<F, Dim, Nav, Data>& p,
                                                 std::span<const event> events) {
     const bool replan = std::any_of(events.begin(), events.end(), [](const event& e) {
-      return e.kind == event_kind::agent_failed || e.kind == event_kind::subtask_interrupted;
+      return e.kind == event_kind::agent_failed || e.kind == event_kind::subtask_interrupted ||
+             e.kind == event_kind::goal_unreachable;
     });
     if (replan && !all_done(p)) return plan(p);
     coordination_result<Dim> out;
@@ -301,8 +384,8 @@ class collaborative_routing {
   [[nodiscard]] const routing_options& options() const noexcept { return opt_; }
 
  private:
-  template <DurationFunction F>
-  static bool all_done(const local_problem<F, Dim>& p) {
+  template <class Problem>
+  static bool all_done(const Problem& p) {
     return std::all_of(p.subtasks.begin(), p.subtasks.end(),
                        [](const subtask_state<Dim>& s) { return s.phase == subtask_phase::done; });
   }

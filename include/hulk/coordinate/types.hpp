@@ -7,9 +7,13 @@
 ///
 /// These types are plain data and views so that the simulator (hulk::sim) and a real fleet
 /// can both drive a strategy; the strategies never see hidden subtasks or the world itself.
+/// A problem carries the fleet's navigation model T_nav (eq. 8) and, optionally, the user's own
+/// agent objects, so that the strategies plan with the travel times the executor will follow
+/// (coordinate/navigation.hpp).
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -21,6 +25,7 @@
 #include "hulk/core/status.hpp"
 #include "hulk/core/units.hpp"
 #include "hulk/task/duration.hpp"
+#include "hulk/task/navigation.hpp"
 #include "hulk/task/task_spec.hpp"
 
 namespace hulk::coordinate {
@@ -51,10 +56,12 @@ enum class agent_activity {
 }
 
 /// One element (t, g, a) of a local plan tau_i (paper, Sec. II-A): navigate to `goal` and
-/// perform `action` from time `time` on. `subtask` names the subtask the entry serves; an
-/// entry without a subtask (invalid id, and an invalid action) is a pure visit, used for
-/// exploration points (Sec. III-B, case 2). For a subtask entry the goal is the subtask's
-/// location at planning time (for a moving target the executor follows the target).
+/// perform `action` from time `time` on (the executor neither starts the action nor completes a
+/// visit before `time`; strategies never plan it before the problem's `not_before`).
+/// `subtask` names the subtask the entry serves; an entry without a subtask (invalid id, and
+/// an invalid action) is a pure visit, used for exploration points (Sec. III-B, case 2). For a
+/// subtask entry the goal is the subtask's location at planning time (for a moving target the
+/// executor follows the target).
 template <int Dim = 2>
 struct plan_entry {
   using vector = Eigen::Matrix<double, Dim, 1>;
@@ -73,19 +80,29 @@ struct agent_plan {
   std::vector<plan_entry<Dim>> entries{};
 };
 
-/// One member of the subteam as the strategy sees it. Models the `Agent` concept.
-template <int Dim = 2>
+/// One member of the subteam as the strategy sees it: what the executor knows of its state,
+/// and the user's own agent object. Models the `Agent` concept.
+///
+/// `Data` is the user's agent type (any `Agent`, e.g. a robot struct with a ground/aerial
+/// kind), or `void` when there is none. Navigation models see `*data` when `Data` is not void,
+/// and the state itself otherwise (`navigation_agent`, coordinate/navigation.hpp), so an
+/// agent-aware model reads the user's own fields; nothing of the user's type is copied.
+template <int Dim = 2, class Data = void>
 struct agent_state {
   using vector = Eigen::Matrix<double, Dim, 1>;
+  using data_type = Data;
   agent_id id{};
   vector pos = basic_agent<Dim>::zero();
-  double speed = 1.5;  ///< m/s (SCENARIO.md)
+  double speed = 1.5;  ///< m/s (SCENARIO.md); equals the user agent's max speed when it has one
   capability_set caps{};
   bool alive = true;
   agent_activity activity = agent_activity::idle;
   subtask_id engaged{};      ///< The started subtask it is executing, if any
   time_point free_at = 0.0;  ///< When it can start something new (end of `engaged`)
   vector free_pos = basic_agent<Dim>::zero();  ///< Where it will be then
+  /// The user's agent this state describes: never null when passed to a strategy, unless
+  /// `Data` is void (then unused). It must outlive the call, like the problem's spans.
+  const Data* data = nullptr;
 
   [[nodiscard]] const vector& position() const noexcept { return pos; }
   [[nodiscard]] double max_speed() const noexcept { return speed; }
@@ -93,6 +110,26 @@ struct agent_state {
   [[nodiscard]] time_point available_time() const noexcept { return free_at; }
   [[nodiscard]] const vector& available_position() const noexcept { return free_pos; }
 };
+
+/// The state of a user's agent `a` before anything happened to it: its position, speed,
+/// capabilities and availability read through `agent_traits`, `data` pointing at `a` (which
+/// must outlive the state), id `agent_id_of(a, index)`.
+template <Agent A>
+[[nodiscard]] agent_state<position_of<A>::RowsAtCompileTime, A> agent_state_of(const A& a,
+                                                                               std::size_t index) {
+  agent_state<position_of<A>::RowsAtCompileTime, A> s;
+  s.id = agent_id_of(a, index);
+  s.pos = agent_traits<A>::position(a);
+  s.speed = agent_traits<A>::max_speed(a);
+  s.caps = agent_traits<A>::capabilities(a);
+  s.free_at = agent_traits<A>::available_time(a);
+  s.free_pos = agent_traits<A>::available_position(a);
+  s.data = &a;
+  return s;
+}
+/// A state must not point at a temporary.
+template <Agent A>
+void agent_state_of(const A&&, std::size_t) = delete;
 
 /// Life cycle of a known subtask.
 enum class subtask_phase {
@@ -117,23 +154,38 @@ struct subtask_state {
   std::size_t participants = 0;        ///< Agents executing it, if in progress
 };
 
-/// Everything a strategy is given at one call: a non-owning view. The spans and the
-/// duration function must outlive the call; strategies copy what they keep.
+/// Everything a strategy is given at one call: a non-owning view. The spans, the duration
+/// function, the navigation model and the agents' `data` must outlive the call; strategies
+/// copy what they keep.
 ///
 /// `agents` is the whole subteam in a fixed order for the strategy's lifetime (failed agents
 /// stay, with `alive == false`); `subtasks` lists the known subtasks, appended in detection
-/// order and never reordered.
-template <DurationFunction F = saturating_duration, int Dim = 2>
+/// order and never reordered. `Nav` is the navigation model every travel time of the
+/// strategies comes from (it must model `LocalNavigationModel<Nav, Dim, Data>`, see
+/// coordinate/concepts.hpp); `Data` the user's agent type carried by `agents` (void: none).
+template <DurationFunction F = saturating_duration, int Dim = 2,
+          class Nav = straight_line_navigation, class Data = void>
 struct local_problem {
   using duration_function = F;
+  using navigation_model = Nav;
+  using agent_data = Data;
+  using agent_type = agent_state<Dim, Data>;
   static constexpr int dimension = Dim;
 
   time_point now = 0.0;
+  /// No subtask starts before this time (absolute; -infinity: no constraint). Alg. 1 sets it
+  /// when the task belongs to a group that must start together but is split over several
+  /// subteams: each subteam gets the group's common start. Agents may travel, and wait, before.
+  time_point not_before = -infinity;
   task_kind kind = task_kind::static_known;
   region<Dim> area{};
-  std::span<const agent_state<Dim>> agents{};
+  std::span<const agent_state<Dim, Data>> agents{};
   std::span<const subtask_state<Dim>> subtasks{};
-  const F* eta = nullptr;  ///< eta_k of the task; never null when passed to a strategy
+  const F* eta = nullptr;    ///< eta_k of the task; never null when passed to a strategy
+  const Nav* nav = nullptr;  ///< T_nav; null: a default-constructed `Nav` (straight lines)
+
+  /// The earliest time a subtask may start: max(now, not_before).
+  [[nodiscard]] time_point earliest_start() const noexcept { return std::max(now, not_before); }
 };
 
 /// What happened since the previous call (the events of Sec. III-B and III-C).
@@ -146,6 +198,7 @@ enum class event_kind {
   agent_failed,         ///< An agent stopped for good.
   goal_reached,         ///< An agent reached the goal of a visit entry.
   agent_idle,           ///< An agent ran out of plan entries.
+  goal_unreachable,     ///< The navigation model says an agent cannot reach its entry's goal.
 };
 
 [[nodiscard]] constexpr std::string_view to_string(event_kind k) noexcept {
@@ -166,6 +219,8 @@ enum class event_kind {
       return "goal_reached";
     case event_kind::agent_idle:
       return "agent_idle";
+    case event_kind::goal_unreachable:
+      return "goal_unreachable";
   }
   return "unknown";
 }

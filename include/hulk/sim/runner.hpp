@@ -28,6 +28,9 @@ namespace hulk::sim {
 struct run_options {
   time_point time_limit = 600.0;     ///< s (SCENARIO.md)
   bool stop_when_infeasible = true;  ///< Return as soon as the strategy reports infeasible
+  /// The not-before start of every local problem of the run (absolute; -infinity: none): the
+  /// common start Alg. 1 gives the subteams of a group that must start together.
+  time_point not_before = -infinity;
 };
 
 enum class run_outcome {
@@ -79,22 +82,26 @@ struct step_event {
   const coordinate::coordination_result<World::problem_type::dimension>& answer;
 };
 
-/// Runs `strategy` for `subteam` on `task` (see the file comment). The observer may declare
-/// `on_step(const step_event<world<F, Dim>>&)` (after every step) and
-/// `on_replan(const coordinate::coordination_result<Dim>&)` (after every later answer with
-/// new plans).
-template <class Strategy, DurationFunction F, int Dim, class Observer = null_observer>
-requires coordinate::CoordinationStrategy<Strategy, coordinate::local_problem<F, Dim>>
-[[nodiscard]] local_run_result run_local(world<F, Dim>& w, task_id task,
+/// Runs `strategy` for `subteam` on `task` (see the file comment). The strategy sees the
+/// world's navigation model and user agents (`world<F, Dim, Nav, Data>::problem_type`) and
+/// `opt.not_before`. The observer may declare `on_step(const step_event<World>&)` (after every
+/// step) and `on_replan(const coordinate::coordination_result<Dim>&)` (after every later
+/// answer with new plans).
+template <class Strategy, DurationFunction F, int Dim, class Nav, class Data,
+          class Observer = null_observer>
+requires coordinate::CoordinationStrategy<Strategy, coordinate::local_problem<F, Dim, Nav, Data>>
+[[nodiscard]] local_run_result run_local(world<F, Dim, Nav, Data>& w, task_id task,
                                          std::span<const agent_id> subteam, Strategy& strategy,
                                          const run_options& opt = {}, Observer&& obs = {}) {
+  using world_type = world<F, Dim, Nav, Data>;
   local_run_result out;
   out.started_at = w.now();
-  problem_buffers<Dim> buf;
+  problem_buffers<Dim, Data> buf;
   std::vector<char> member(w.agents().size(), 0);
   for (agent_id a : subteam) member.at(a.index()) = 1;
 
-  coordinate::coordination_result<Dim> answer = strategy.plan(w.view(task, subteam, buf));
+  coordinate::coordination_result<Dim> answer =
+      strategy.plan(w.view(task, subteam, buf, opt.not_before));
   w.apply(answer);
   out.replans = 1;
   out.predicted_makespan = answer.makespan;
@@ -121,7 +128,7 @@ requires coordinate::CoordinationStrategy<Strategy, coordinate::local_problem<F,
                                        : (e.event.agent.valid() && member[e.event.agent.index()]);
       if (mine) local.push_back(e.event);
     }
-    answer = strategy.update(w.view(task, subteam, buf), local);
+    answer = strategy.update(w.view(task, subteam, buf, opt.not_before), local);
     w.apply(answer);
     if (answer.replanned) {
       ++out.replans;
@@ -148,8 +155,8 @@ requires coordinate::CoordinationStrategy<Strategy, coordinate::local_problem<F,
       }
     }
     out.trace.insert(out.trace.end(), local.begin(), local.end());
-    if constexpr (requires { obs.on_step(step_event<world<F, Dim>>{w, local, answer}); })
-      obs.on_step(step_event<world<F, Dim>>{w, local, answer});
+    if constexpr (requires { obs.on_step(step_event<world_type>{w, local, answer}); })
+      obs.on_step(step_event<world_type>{w, local, answer});
   }
   out.finished_at = w.now();
   out.makespan = out.finished_at - out.started_at;

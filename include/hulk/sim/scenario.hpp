@@ -143,8 +143,12 @@ struct placed_scenario {
   std::vector<agent_id> subteam{};
 };
 
-[[nodiscard]] inline placed_scenario place(world<saturating_duration, 2>& w,
-                                           const local_scenario& sc) {
+/// Any world of the scenario's duration function: its navigation model moves the agents, and
+/// a world with a user agent type keeps each agent as one made from the scenario's
+/// `basic_agent<2>`.
+template <class Nav, class Data>
+[[nodiscard]] placed_scenario place(world<saturating_duration, 2, Nav, Data>& w,
+                                    const local_scenario& sc) {
   placed_scenario out;
   out.task = w.add_task(sc.task, sc.eta);
   for (const auto& a : sc.agents) out.subteam.push_back(w.add_agent(a));

@@ -12,27 +12,44 @@
 ///  2. Moving targets take a random-walk step at `target_speed`: the heading turns by
 ///     Gaussian noise (`target_heading_noise` rad per sqrt(s)); a step that would leave the
 ///     region's disc is reflected off its boundary, so targets stay inside.
-///  3. Live agents that are not executing move toward the goal of their current entry at
-///     their maximum speed, clipped so that they stop on it (first-order dynamics: velocity
-///     command = (goal - x) / dt, saturated at v_max). The goal of a subtask entry is the
-///     subtask's location, the target's current position for a moving one.
+///  3. Live agents that are not executing move toward the goal of their current entry as the
+///     navigation model says (`Nav`: the model the strategies plan with, asked with the user's
+///     agent object). When the goal changes (a new entry or plan, or a moving target that
+///     moved) a leg starts from the current position x0 at the current time t0, with
+///     T = T_nav(x0, goal); the agent then moves along the straight segment at the effective
+///     speed |goal - x0| / T, so it is on the goal from the first step at or after t0 + T,
+///     never earlier (straight lines: at its maximum speed, stopping on the goal; the world
+///     keeps the model's times, not its paths, and trusts them whatever the max speed says).
+///     When T is infinite the agent cannot get there: it stays where it is (counted as
+///     waiting) and a `goal_unreachable` event reports it once. The goal of a subtask entry is
+///     the subtask's location, the target's current position for a moving one.
 ///  4. The clock advances. Hidden subtasks within `sensing_radius` of a live agent are
 ///     detected.
 ///  5. Started static subtasks whose duration has elapsed are done; their participants go on
-///     with their next entries. Agents on a visit entry that reached its goal go on.
+///     with their next entries. Agents on a visit entry that are on its goal, with the entry's
+///     time reached, go on.
 ///  6. A pending static subtask starts when every live agent whose current entry serves it
 ///     is at its location with the entry's start time reached, and at least n_j of them are
 ///     capable; it takes eta(n_j, a_j, k) for those k capable agents.
 ///  7. A moving target is captured once at least n_j capable live agents whose current entry
-///     serves it stay within `capture_radius` for `capture_dwell` seconds (SCENARIO.md: 1 m,
-///     1 s); while they do it is in progress, and it is interrupted when they no longer do.
-/// Entries for subtasks that are done, or started without the agent, are skipped. An agent
-/// executing a started subtask finishes it before it follows a new plan.
+///     serves it, with the entry's time reached, stay within `capture_radius` for
+///     `capture_dwell` seconds (SCENARIO.md: 1 m, 1 s); while they do it is in progress, and it
+///     is interrupted when they no longer do.
+/// Entry times are not-before times: agents travel ahead and wait, but no subtask starts, no
+/// capture counts and no visit completes before its entry's time (so subteams whose plans
+/// share a not-before start, Alg. 1's together groups, start at one step). Entries for
+/// subtasks that are done, or started without the agent, are skipped. An agent executing a
+/// started subtask finishes it before it follows a new plan.
+///
+/// `Data` is the user's agent type (void: none): the world keeps the object `add_agent` was
+/// given, and the local problems it hands out point at it (`agent_state::data`), so
+/// strategies and the navigation model see the user's own fields.
 
 #include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -41,6 +58,8 @@
 #include <utility>
 #include <vector>
 
+#include "hulk/coordinate/concepts.hpp"
+#include "hulk/coordinate/navigation.hpp"
 #include "hulk/coordinate/types.hpp"
 #include "hulk/core/action.hpp"
 #include "hulk/core/agent.hpp"
@@ -49,6 +68,7 @@
 #include "hulk/core/units.hpp"
 #include "hulk/sim/random.hpp"
 #include "hulk/task/duration.hpp"
+#include "hulk/task/navigation.hpp"
 #include "hulk/task/task_spec.hpp"
 
 namespace hulk::sim {
@@ -86,6 +106,12 @@ struct world_agent {
   subtask_id engaged{};    ///< Started static subtask it executes
   coordinate::agent_activity activity = coordinate::agent_activity::idle;
   bool idle_reported = true;  ///< An agent_idle event was sent since the plan ran out
+  // The current leg of rule 3: from where, to where, since when, and for how long.
+  bool leg_open = false;
+  vector leg_from = basic_agent<Dim>::zero();
+  vector leg_to = basic_agent<Dim>::zero();
+  time_point leg_start = 0.0;
+  duration leg_time = infinity;  ///< T_nav of the leg; infinity: it cannot get there
 
   [[nodiscard]] const coordinate::plan_entry<Dim>* current() const noexcept {
     return cursor < plan.size() ? &plan[cursor] : nullptr;
@@ -123,40 +149,52 @@ struct world_task {
 };
 
 /// Storage for the views `world::view` returns.
-template <int Dim = 2>
+template <int Dim = 2, class Data = void>
 struct problem_buffers {
-  std::vector<coordinate::agent_state<Dim>> agents{};
+  std::vector<coordinate::agent_state<Dim, Data>> agents{};
   std::vector<coordinate::subtask_state<Dim>> subtasks{};
 };
 
-template <DurationFunction F = saturating_duration, int Dim = 2>
+/// The world, for duration functions `F`, positions of dimension `Dim`, the navigation model
+/// `Nav` that moves the agents (rule 3) and that the local problems carry, and the user's agent
+/// type `Data` (void: the world keeps no user objects).
+template <DurationFunction F = saturating_duration, int Dim = 2,
+          class Nav = straight_line_navigation, class Data = void>
+requires coordinate::LocalNavigationModel<Nav, Dim, Data>
 class world {
  public:
   using vector = Eigen::Matrix<double, Dim, 1>;
-  using problem_type = coordinate::local_problem<F, Dim>;
+  using navigation_model = Nav;
+  using agent_data = Data;
+  using problem_type = coordinate::local_problem<F, Dim, Nav, Data>;
+  using buffers_type = problem_buffers<Dim, Data>;
 
-  explicit world(world_options options = {}) : opt_(options), rng_(options.seed) {
+  explicit world(world_options options = {}, Nav nav = Nav{})
+      : opt_(options), nav_(std::move(nav)), rng_(options.seed) {
     if (!(opt_.dt > 0.0)) throw invalid_argument("world: the time step dt must be > 0");
   }
 
-  /// Adds an agent at `pos`; ids are dense in the order of addition.
-  agent_id add_agent(const vector& pos, double speed, capability_set caps) {
-    if (!(speed > 0.0))
-      throw invalid_argument("world::add_agent: agent " + std::to_string(agents_.size()) +
-                             " has a non-positive speed");
-    world_agent<Dim> a;
-    a.id = agent_id{agents_.size()};
-    a.pos = pos;
-    a.speed = speed;
-    a.caps = caps;
-    agents_.push_back(std::move(a));
-    return agents_.back().id;
+  /// Adds an agent at `pos`; ids are dense in the order of addition. Only for a world that
+  /// keeps no user agents.
+  agent_id add_agent(const vector& pos, double speed,
+                     capability_set caps) requires std::is_void_v<Data> {
+    return add(pos, speed, caps, stored_data{});
   }
-  /// Adds any `Agent` at its current position.
+  /// Adds any `Agent` at its current position (read through `agent_traits`). A world with a
+  /// user agent type keeps the object, as a `Data` made from `a`.
   template <Agent A>
-  agent_id add_agent(const A& a) {
-    return add_agent(vector(agent_traits<A>::position(a)), agent_traits<A>::max_speed(a),
-                     agent_traits<A>::capabilities(a));
+  requires(std::is_void_v<Data> || std::constructible_from<Data, const A&>) agent_id
+      add_agent(const A& a) {
+    if constexpr (std::is_void_v<Data>) {
+      return add(vector(agent_traits<A>::position(a)), agent_traits<A>::max_speed(a),
+                 agent_traits<A>::capabilities(a), stored_data{});
+    } else {
+      Data d(a);
+      const vector pos(agent_traits<Data>::position(d));
+      const double speed = agent_traits<Data>::max_speed(d);
+      const capability_set caps = agent_traits<Data>::capabilities(d);
+      return add(pos, speed, caps, std::move(d));
+    }
   }
 
   /// Adds a task. Its kind decides how its subtasks behave: `static_unknown` subtasks are
@@ -227,6 +265,7 @@ class world {
     if (!a.alive) return;
     a.plan = std::move(entries);
     a.cursor = 0;
+    a.leg_open = false;
     skip_stale(agent.index());
     a.idle_reported = a.current() == nullptr;
     a.activity = activity_of(agent.index());
@@ -244,7 +283,7 @@ class world {
     const time_point t1 = static_cast<double>(steps_ + 1) * opt_.dt;
     fail_agents(t1);
     move_targets();
-    move_agents();
+    move_agents(t1);
     ++steps_;
     now_ = t1;
     detect();
@@ -269,29 +308,18 @@ class world {
     return events_;
   }
 
-  /// The local problem of `subteam` on `task` at the current time, stored in `buf`.
+  /// The local problem of `subteam` on `task` at the current time, stored in `buf`, with the
+  /// world's navigation model and the given not-before start (the runner passes
+  /// `run_options::not_before`). It stays valid until the world changes.
   [[nodiscard]] problem_type view(task_id task, std::span<const agent_id> subteam,
-                                  problem_buffers<Dim>& buf) const {
+                                  buffers_type& buf, time_point not_before = -infinity) const {
     const world_task<F, Dim>& t = task_at(task);
     buf.agents.clear();
     for (agent_id id : subteam) {
-      const world_agent<Dim>& a = agents_.at(id.index());
-      coordinate::agent_state<Dim> s;
-      s.id = a.id;
-      s.pos = a.pos;
-      s.speed = a.speed;
-      s.caps = a.caps;
-      s.alive = a.alive;
-      s.activity = a.activity;
-      s.free_at = now_;
-      s.free_pos = a.pos;
-      if (a.engaged.valid()) {
-        const world_subtask<Dim>& e = subtasks_[a.engaged.index()];
-        s.engaged = a.engaged;
-        s.free_at = std::max(now_, e.expected_end);
-        s.free_pos = e.location;
-      }
-      buf.agents.push_back(s);
+      if (id.index() >= agents_.size())
+        throw invalid_argument("world::view: agent " + std::to_string(id.value()) +
+                               " does not exist (" + std::to_string(agents_.size()) + " agents)");
+      buf.agents.push_back(state_of(id.index()));
     }
     buf.subtasks.clear();
     for (std::size_t k : t.known) {
@@ -310,13 +338,29 @@ class world {
     }
     problem_type p;
     p.now = now_;
+    p.not_before = not_before;
     p.kind = t.kind;
     p.area = t.area;
     p.agents = buf.agents;
     p.subtasks = buf.subtasks;
     p.eta = &t.eta;
+    p.nav = &nav_;
     return p;
   }
+
+  /// The agent as a strategy sees it now (as in `view`).
+  [[nodiscard]] coordinate::agent_state<Dim, Data> state(agent_id id) const {
+    if (id.index() >= agents_.size())
+      throw invalid_argument("world::state: agent " + std::to_string(id.value()) +
+                             " does not exist (" + std::to_string(agents_.size()) + " agents)");
+    return state_of(id.index());
+  }
+  /// The user's agent object kept for `id`.
+  template <class D = Data>
+  requires(!std::is_void_v<D>) [[nodiscard]] const D& user_agent(agent_id id) const {
+    return data_.at(id.index());
+  }
+  [[nodiscard]] const Nav& navigation() const noexcept { return nav_; }
 
   [[nodiscard]] time_point now() const noexcept { return now_; }
   [[nodiscard]] std::size_t steps() const noexcept { return steps_; }
@@ -346,6 +390,42 @@ class world {
 
  private:
   using phase = coordinate::subtask_phase;
+  struct no_data {};
+  using stored_data = std::conditional_t<std::is_void_v<Data>, no_data, Data>;
+
+  agent_id add(const vector& pos, double speed, capability_set caps, stored_data data) {
+    if (!(speed > 0.0))
+      throw invalid_argument("world::add_agent: agent " + std::to_string(agents_.size()) +
+                             " has a non-positive speed");
+    world_agent<Dim> a;
+    a.id = agent_id{agents_.size()};
+    a.pos = pos;
+    a.speed = speed;
+    a.caps = caps;
+    agents_.push_back(std::move(a));
+    data_.push_back(std::move(data));
+    return agents_.back().id;
+  }
+  [[nodiscard]] coordinate::agent_state<Dim, Data> state_of(std::size_t i) const {
+    const world_agent<Dim>& a = agents_[i];
+    coordinate::agent_state<Dim, Data> s;
+    s.id = a.id;
+    s.pos = a.pos;
+    s.speed = a.speed;
+    s.caps = a.caps;
+    s.alive = a.alive;
+    s.activity = a.activity;
+    s.free_at = now_;
+    s.free_pos = a.pos;
+    if (a.engaged.valid()) {
+      const world_subtask<Dim>& e = subtasks_[a.engaged.index()];
+      s.engaged = a.engaged;
+      s.free_at = std::max(now_, e.expected_end);
+      s.free_pos = e.location;
+    }
+    if constexpr (!std::is_void_v<Data>) s.data = &data_[i];
+    return s;
+  }
 
   world_agent<Dim>& at(agent_id id) {
     if (id.index() >= agents_.size())
@@ -386,11 +466,16 @@ class world {
                          (s.phase == phase::in_progress && !s.moving && !is_participant(s, i));
       if (!stale) break;
       ++a.cursor;
+      a.leg_open = false;
     }
   }
   void advance(std::size_t i) {
     ++agents_[i].cursor;
+    agents_[i].leg_open = false;
     skip_stale(i);
+  }
+  [[nodiscard]] bool time_reached(const coordinate::plan_entry<Dim>& e) const noexcept {
+    return e.time <= now_ + opt_.time_tolerance;
   }
   [[nodiscard]] vector goal_of(const coordinate::plan_entry<Dim>& e) const {
     if (e.is_visit()) return e.goal;
@@ -451,20 +536,36 @@ class world {
       s.heading = h;
     }
   }
-  void move_agents() {
+  void move_agents(time_point t1) {
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       world_agent<Dim>& a = agents_[i];
       if (!a.alive || a.engaged.valid()) continue;
       const auto* e = a.current();
       if (e == nullptr) continue;
-      const vector delta = goal_of(*e) - a.pos;
-      const double d = delta.norm();
-      const double reach = a.speed * opt_.dt;
-      if (d <= reach)
-        a.pos += delta;
+      const vector goal = goal_of(*e);
+      if (!a.leg_open || (goal - a.leg_to).norm() > opt_.arrival_tolerance) start_leg(i, goal);
+      if (!(a.leg_time < infinity)) continue;  // it cannot get there: it stays
+      if (t1 >= a.leg_start + a.leg_time - opt_.time_tolerance)
+        a.pos = a.leg_to;
       else
-        a.pos += (reach / d) * delta;
+        a.pos = a.leg_from + ((t1 - a.leg_start) / a.leg_time) * (a.leg_to - a.leg_from);
     }
+  }
+  // A new leg of rule 3 from where agent i is now; reports a goal it cannot reach, once.
+  void start_leg(std::size_t i, const vector& goal) {
+    world_agent<Dim>& a = agents_[i];
+    const bool was_stuck = a.leg_open && !(a.leg_time < infinity);
+    a.leg_open = true;
+    a.leg_from = a.pos;
+    a.leg_to = goal;
+    a.leg_start = now_;
+    if ((goal - a.pos).norm() <= opt_.arrival_tolerance) {
+      a.leg_time = 0.0;
+      return;
+    }
+    a.leg_time = coordinate::travel_time_of(nav_, state_of(i), a.pos, goal);
+    if (!(a.leg_time < infinity) && !was_stuck)
+      emit(coordinate::event_kind::goal_unreachable, a.id, a.current()->subtask, task_id{});
   }
   void detect() {
     for (world_subtask<Dim>& s : subtasks_) {
@@ -504,7 +605,7 @@ class world {
       world_agent<Dim>& a = agents_[i];
       if (!a.alive || a.engaged.valid()) continue;
       const auto* e = a.current();
-      if (e == nullptr || !e->is_visit()) continue;
+      if (e == nullptr || !e->is_visit() || !time_reached(*e)) continue;
       if ((a.pos - e->goal).norm() > opt_.arrival_tolerance) continue;
       emit(coordinate::event_kind::goal_reached, a.id, subtask_id{}, task_id{});
       advance(i);
@@ -521,8 +622,8 @@ class world {
         const auto* e = a.current();
         if (e == nullptr || e->subtask != s.id) continue;
         any = true;
-        const bool there = (a.pos - s.location).norm() <= opt_.arrival_tolerance &&
-                           e->time <= now_ + opt_.time_tolerance;
+        const bool there =
+            (a.pos - s.location).norm() <= opt_.arrival_tolerance && time_reached(*e);
         if (!there)
           all_there = false;
         else if (a.caps.contains(s.action))
@@ -547,7 +648,7 @@ class world {
         const world_agent<Dim>& a = agents_[i];
         if (!a.alive || !a.caps.contains(s.action)) continue;
         const auto* e = a.current();
-        if (e == nullptr || e->subtask != s.id) continue;
+        if (e == nullptr || e->subtask != s.id || !time_reached(*e)) continue;
         if ((a.pos - s.location).norm() <= opt_.capture_radius) near.push_back(i);
       }
       if (near.size() >= s.required) {
@@ -584,7 +685,9 @@ class world {
     if (a.engaged.valid()) return act::executing;
     const auto* e = a.current();
     if (e == nullptr) return act::idle;
-    if (e->is_visit()) return act::travelling;
+    if (a.leg_open && !(a.leg_time < infinity)) return act::waiting;  // cannot get there
+    if (e->is_visit())
+      return (a.pos - e->goal).norm() <= opt_.arrival_tolerance ? act::waiting : act::travelling;
     const world_subtask<Dim>& s = subtasks_[e->subtask.index()];
     if (s.moving) {
       if ((a.pos - s.location).norm() > opt_.capture_radius) return act::travelling;
@@ -594,10 +697,12 @@ class world {
   }
 
   world_options opt_;
+  Nav nav_;
   random_engine rng_;
   time_point now_ = 0.0;
   std::size_t steps_ = 0;
   std::vector<world_agent<Dim>> agents_{};
+  std::vector<stored_data> data_{};  ///< The user's agent objects, by agent index
   std::vector<world_subtask<Dim>> subtasks_{};
   std::vector<world_task<F, Dim>> tasks_{};
   std::vector<world_event> events_{};

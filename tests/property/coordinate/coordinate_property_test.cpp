@@ -1,6 +1,7 @@
 // Seeded cross-checks of the coordinate module against independent truths: the MILP optimum
-// (case 1), the independent plan checker, exhaustive chain enumeration (case 3) and
-// coverage computed from the agents' positions (case 2).
+// (case 1, also under an agent-aware navigation model with a not-before start), the
+// independent plan checker, exhaustive chain enumeration (case 3) and coverage computed from
+// the agents' positions (case 2).
 #include <gtest/gtest.h>
 
 #include <hulk/sim.hpp>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "../../unit/coordinate/fixtures.hpp"
+#include "../../unit/coordinate/navigation_fixtures.hpp"
 
 namespace {
 using namespace coord_fixture;
@@ -235,4 +237,41 @@ TEST(ExplorationProperty, CoversAndCompletesAcrossSeedsAndSizes) {
   }
 }
 
+}  // namespace
+
+namespace {
+// Under an agent-aware model (ground robots on a street grid, aerial ones straight) and a
+// random not-before start, the exact MILP reaches the brute-force optimum computed with the
+// model's truth, and the heuristic's plans pass the checker with tight times and a makespan
+// within its reported gap of that optimum.
+TEST(RoutingProperty, AgentAwareModelAndNotBeforeAgainstBruteForce) {
+  std::mt19937 rng(37);
+  int compared = 0;
+  for (int trial = 0; trial < 30 / HULK_TEST_CASE_DIVISOR; ++trial) {
+    nav_fixture::robot_instance in =
+        nav_fixture::random_robots(rng, 3 + trial % 2, 2 + trial % 3, 2);
+    for (auto& r : in.robots) r.caps = {delivery, grasping};
+    in.finish();
+    in.now = 0.5 * (trial % 3);
+    if (trial % 2 == 1) in.not_before = in.now + 1.0 + 0.7 * (trial % 5);
+    const double bf = brute_force_makespan_with(in.view(), 1, nav_fixture::truth_travel{});
+    const auto x =
+        co::solve_routing(in.view(), {.method = co::routing_method::exact, .max_extra_agents = 1});
+    const auto h = co::solve_routing(
+        in.view(), {.method = co::routing_method::heuristic, .max_extra_agents = 1});
+    for (const auto* r : {&x, &h}) {
+      const auto rep = check_case1_with(in.view(), r->plans, nav_fixture::truth_travel{});
+      ASSERT_TRUE(rep.ok) << "trial " << trial << ": " << rep.problem;
+      EXPECT_TRUE(rep.tight) << "trial " << trial;
+      EXPECT_NEAR(rep.makespan, r->makespan, 1e-6);
+      EXPECT_LE(r->bound, bf + 1e-6) << "trial " << trial << ": the bound is a bound";
+    }
+    EXPECT_GE(h.makespan, bf - 1e-6) << "trial " << trial;
+    EXPECT_LE(h.makespan - bf, h.gap * h.makespan + 1e-6) << "trial " << trial;
+    if (x.status != hulk::status::optimal) continue;
+    ++compared;
+    EXPECT_NEAR(x.makespan, bf, 1e-6) << "trial " << trial;
+  }
+  EXPECT_GE(compared, 20 / HULK_TEST_CASE_DIVISOR);
+}
 }  // namespace

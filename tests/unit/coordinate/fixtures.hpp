@@ -50,10 +50,12 @@ struct instance {
   hulk::region<2> area{};
   hulk::task_kind kind = hulk::task_kind::static_known;
   double now = 0.0;
+  double not_before = -hulk::infinity;
 
   [[nodiscard]] problem view() const {
     problem p;
     p.now = now;
+    p.not_before = not_before;
     p.kind = kind;
     p.area = area;
     p.agents = agents;
@@ -104,22 +106,36 @@ struct check_report {
   bool ok = true;
   std::string problem;
   double makespan = 0.0;  ///< from `now`
+  /// Every subtask starts exactly when its last member can be there, or at `not_before`:
+  /// the plan's times are the travel model's predictions, not just compatible with them.
+  bool tight = true;
+};
+
+/// Straight-line travel at the agent's max speed (the default model), written out again.
+struct straight_travel {
+  template <class Agent>
+  double operator()(const Agent& a, const vec& from, const vec& to) const {
+    return (to - from).norm() / a.speed;
+  }
 };
 
 /// Independent feasibility check of case-1 plans (paper, Sec. III-B): every pending subtask
 /// that has enough capable live agents is served once, by >= n_j distinct capable agents
-/// whose entries share one start time; entries sit at the subtask's location with its
-/// action; each agent's entries leave time for its straight-line travel at max speed from
-/// where it is free, and for the duration eta(n_j, a_j, k) of the previous subtask.
-inline check_report check_case1(const problem& p, const std::vector<plan>& plans,
-                                double tol = 1e-6) {
+/// whose entries share one start time, no earlier than the problem's `not_before`; entries
+/// sit at the subtask's location with its action; each agent's entries leave time for its
+/// travel, `travel(agent, from, to)`, from where it is free, and for the duration
+/// eta(n_j, a_j, k) of the previous subtask.
+template <class Problem, class Travel>
+check_report check_case1_with(const Problem& p, const std::vector<plan>& plans, Travel travel,
+                              double tol = 1e-6) {
+  using agent_type = typename Problem::agent_type;
   check_report rep;
   auto fail = [&](const std::string& why) {
     if (rep.ok) rep.problem = why;
     rep.ok = false;
   };
-  std::map<std::uint32_t, const agent*> agents;
-  for (const agent& a : p.agents) agents[a.id.value()] = &a;
+  std::map<std::uint32_t, const agent_type*> agents;
+  for (const agent_type& a : p.agents) agents[a.id.value()] = &a;
   std::map<std::uint32_t, const subtask*> subs;
   for (const subtask& s : p.subtasks) subs[s.id.value()] = &s;
   struct visit {
@@ -147,14 +163,19 @@ inline check_report check_case1(const problem& p, const std::vector<plan>& plans
       if (e.action != st.action) fail("entry action differs from the subtask's");
       if (!it->second->caps.contains(st.action)) fail("agent not capable of the subtask's action");
       if ((e.goal - st.location).norm() > tol) fail("entry goal is not the subtask location");
+      if (e.time < p.not_before - tol) fail("an entry starts before not_before");
       by_subtask[st.id.value()].push_back({pl.agent.value(), e.time});
     }
   }
-  std::map<std::uint32_t, double> length, start;
+  std::map<std::uint32_t, double> length, start, last_arrival;
   for (const subtask& st : p.subtasks) {
     if (st.phase != hulk::coordinate::subtask_phase::pending) continue;
     std::size_t capable = 0;
-    for (const agent& a : p.agents) capable += (a.alive && a.caps.contains(st.action)) ? 1 : 0;
+    for (const agent_type& a : p.agents)
+      capable += (a.alive && a.caps.contains(st.action) &&
+                  travel(a, a.free_pos, st.location) < hulk::infinity)
+                     ? 1
+                     : 0;
     auto it = by_subtask.find(st.id.value());
     if (capable < st.required) {
       if (it != by_subtask.end()) fail("an unservable subtask is planned");
@@ -173,37 +194,50 @@ inline check_report check_case1(const problem& p, const std::vector<plan>& plans
     if (team.size() < st.required) fail("fewer than n_j agents");
     length[st.id.value()] = (*p.eta)(st.required, st.action.index(), team.size());
     start[st.id.value()] = it->second.front().time;
+    last_arrival[st.id.value()] = p.not_before;
     rep.makespan = std::max(rep.makespan, start[st.id.value()] + length[st.id.value()] - p.now);
   }
   for (const plan& pl : plans) {
     auto it = agents.find(pl.agent.value());
     if (it == agents.end() || !it->second->alive) continue;
-    const agent& a = *it->second;
+    const agent_type& a = *it->second;
     double t = std::max(a.free_at, p.now);
     vec at = a.free_pos;
     double prev = -hulk::infinity;
     for (const auto& e : pl.entries) {
       if (e.time < prev - tol) fail("entries out of time order");
       prev = e.time;
-      const double arrive = t + (e.goal - at).norm() / a.speed;
+      const double arrive = t + travel(a, at, e.goal);
       if (e.time < arrive - tol)
         fail("agent " + std::to_string(a.id.value()) + " cannot arrive in time");
+      double& last = last_arrival[e.subtask.value()];
+      last = std::max(last, arrive);
       t = e.time + length[e.subtask.value()];
       at = e.goal;
     }
   }
+  for (const auto& [id, s] : start)
+    if (std::abs(s - last_arrival[id]) > tol) rep.tight = false;
   return rep;
+}
+
+inline check_report check_case1(const problem& p, const std::vector<plan>& plans,
+                                double tol = 1e-6) {
+  return check_case1_with(p, plans, straight_travel{}, tol);
 }
 
 /// Optimal makespan by enumeration: every order of the pending subtasks and every team
 /// (capable live agents, sizes n_j .. n_j + max_extra); a schedule sorted by start times is
-/// one of these orders, and for a fixed order and teams the earliest start is optimal.
-inline double brute_force_makespan(const problem& p, std::size_t max_extra) {
+/// one of these orders, and for a fixed order and teams the earliest start (the last
+/// member's arrival under `travel`, or `not_before`) is optimal.
+template <class Problem, class Travel>
+double brute_force_makespan_with(const Problem& p, std::size_t max_extra, Travel travel) {
+  using agent_type = typename Problem::agent_type;
   std::vector<const subtask*> jobs;
   for (const subtask& s : p.subtasks)
     if (s.phase == hulk::coordinate::subtask_phase::pending) jobs.push_back(&s);
-  std::vector<const agent*> live;
-  for (const agent& a : p.agents)
+  std::vector<const agent_type*> live;
+  for (const agent_type& a : p.agents)
     if (a.alive) live.push_back(&a);
   const std::size_t J = jobs.size(), N = live.size();
   std::vector<std::vector<std::vector<std::size_t>>> teams(J);
@@ -238,9 +272,9 @@ inline double brute_force_makespan(const problem& p, std::size_t max_extra) {
       double mk = 0.0;
       for (std::size_t j : order) {
         const auto& t = teams[j][choice[j]];
-        double s = 0.0;
+        double s = std::max(0.0, p.not_before);
         for (std::size_t i : t)
-          s = std::max(s, avail[i] + (jobs[j]->location - at[i]).norm() / live[i]->speed);
+          s = std::max(s, avail[i] + travel(*live[i], at[i], jobs[j]->location));
         const double e = s + (*p.eta)(jobs[j]->required, jobs[j]->action.index(), t.size());
         for (std::size_t i : t) {
           avail[i] = e;
@@ -255,6 +289,10 @@ inline double brute_force_makespan(const problem& p, std::size_t max_extra) {
     }
   } while (std::next_permutation(order.begin(), order.end()));
   return J == 0 ? 0.0 : best;
+}
+
+inline double brute_force_makespan(const problem& p, std::size_t max_extra) {
+  return brute_force_makespan_with(p, max_extra, straight_travel{});
 }
 
 }  // namespace coord_fixture

@@ -20,8 +20,8 @@ const action_id perception{0u}, delivery{1u}, grasping{2u};
 const hulk::saturating_duration eta{{2.0, 3.0, 4.0}};
 
 hulk::task_spec<2> disc_task(hulk::task_kind kind, std::vector<hulk::subtask_spec<2>> subs) {
-  hulk::task_spec<2> t;
-  t.name = "t";
+  // Constructed, not assigned: g++ 12 warns falsely (-Wrestrict) on assigning the literal.
+  hulk::task_spec<2> t{.name = "t"};
   t.area.center = vec(10, 10);
   t.area.radius = 3.0;
   t.kind = kind;

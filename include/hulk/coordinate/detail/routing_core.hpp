@@ -4,9 +4,11 @@
 /// machinery the planners share: a serial schedule decoder, a local-search heuristic and a
 /// combinatorial lower bound. Times are relative to the planning instant.
 ///
-/// A job j needs a team of k_j >= n_j capable agents that start it together at T_j and
-/// stay for eta_j(k_j); each agent serves its jobs one after the other, travelling in
-/// straight lines at its maximum speed; the objective is the makespan max_j T_j + eta_j.
+/// A job j needs a team of k_j >= n_j capable agents that start it together at T_j, no
+/// earlier than the problem's not-before time, and stay for eta_j(k_j); each agent serves its
+/// jobs one after the other, taking the travel times of its navigation model (precomputed
+/// here per agent: from its start to every job, and between jobs); the objective is the
+/// makespan max_j T_j + eta_j.
 
 #include <algorithm>
 #include <cmath>
@@ -34,45 +36,60 @@ struct routing_job {
 struct routing_instance {
   std::size_t num_agents = 0;
   std::size_t num_jobs = 0;
-  std::vector<double> inv_speed{};      ///< Per agent, s/m
-  std::vector<double> ready{};          ///< Per agent, when it is free (relative)
-  std::vector<double> first_arrival{};  ///< agent x job: ready + travel from its start
-  std::vector<double> job_dist{};       ///< job x job distances
+  std::vector<double> ready{};            ///< Per agent, when it is free (relative)
+  std::vector<double> first_arrival{};    ///< agent x job: ready + T_nav from its start
+  std::vector<double> legs{};             ///< Per travel class, job x job T_nav
+  std::vector<std::size_t> leg_offset{};  ///< Per agent: its class's table in `legs`
+  double not_before = 0.0;                ///< No job starts earlier (relative, >= 0)
   std::vector<routing_job> jobs{};
 
   [[nodiscard]] double arrival0(std::size_t i, std::size_t j) const noexcept {
     return first_arrival[i * num_jobs + j];
   }
-  [[nodiscard]] double dist(std::size_t a, std::size_t b) const noexcept {
-    return job_dist[a * num_jobs + b];
+  /// T_nav of agent i from job a to job b.
+  [[nodiscard]] double leg(std::size_t i, std::size_t a, std::size_t b) const noexcept {
+    return legs[leg_offset[i] + a * num_jobs + b];
   }
   [[nodiscard]] std::size_t max_team(std::size_t j) const noexcept {
     return jobs[j].required + jobs[j].eta.size() - 1;
   }
 };
 
-/// Builds the arrays. `Vec` is an Eigen vector type.
-template <class Vec>
+/// Builds the arrays. `Vec` is an Eigen vector type; `travel(i, from, to)` is the T_nav of
+/// agent i (infinity where it cannot go). Agents with equal `travel_class` must have the same
+/// travel function: they share one job x job table. `not_before` is relative and >= 0.
+template <class Vec, class Travel>
 [[nodiscard]] routing_instance make_routing_instance(std::span<const Vec> agent_start,
                                                      std::span<const double> ready,
-                                                     std::span<const double> speed,
                                                      std::span<const Vec> job_location,
-                                                     std::vector<routing_job> jobs) {
+                                                     std::vector<routing_job> jobs,
+                                                     std::span<const std::size_t> travel_class,
+                                                     Travel&& travel, double not_before = 0.0) {
   routing_instance in;
-  in.num_agents = agent_start.size();
-  in.num_jobs = jobs.size();
-  in.inv_speed.resize(in.num_agents);
+  const std::size_t N = agent_start.size(), J = jobs.size();
+  in.num_agents = N;
+  in.num_jobs = J;
+  in.not_before = not_before;
   in.ready.assign(ready.begin(), ready.end());
-  for (std::size_t i = 0; i < in.num_agents; ++i) in.inv_speed[i] = 1.0 / speed[i];
-  in.first_arrival.resize(in.num_agents * in.num_jobs);
-  for (std::size_t i = 0; i < in.num_agents; ++i)
-    for (std::size_t j = 0; j < in.num_jobs; ++j)
-      in.first_arrival[i * in.num_jobs + j] =
-          ready[i] + (job_location[j] - agent_start[i]).norm() * in.inv_speed[i];
-  in.job_dist.resize(in.num_jobs * in.num_jobs);
-  for (std::size_t a = 0; a < in.num_jobs; ++a)
-    for (std::size_t b = 0; b < in.num_jobs; ++b)
-      in.job_dist[a * in.num_jobs + b] = (job_location[a] - job_location[b]).norm();
+  in.first_arrival.resize(N * J);
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = 0; j < J; ++j)
+      in.first_arrival[i * J + j] = ready[i] + travel(i, agent_start[i], job_location[j]);
+  std::vector<std::size_t> class_offset;
+  in.leg_offset.resize(N);
+  for (std::size_t i = 0; i < N; ++i) {
+    const std::size_t c = travel_class[i];
+    if (c >= class_offset.size()) class_offset.resize(c + 1, no_index);
+    if (class_offset[c] == no_index) {
+      class_offset[c] = in.legs.size();
+      in.legs.resize(in.legs.size() + J * J, 0.0);
+      double* table = in.legs.data() + class_offset[c];
+      for (std::size_t a = 0; a < J; ++a)
+        for (std::size_t b = 0; b < J; ++b)
+          if (a != b) table[a * J + b] = travel(i, job_location[a], job_location[b]);
+    }
+    in.leg_offset[i] = class_offset[c];
+  }
   in.jobs = std::move(jobs);
   return in;
 }
@@ -100,8 +117,9 @@ struct prefix_cache {
 
 /// Serial schedule generation: jobs are taken in `order`; each gets the k_j capable agents
 /// that can be there first (ties to the lower index), k_j = n_j + extra_j capped by the
-/// capable agents, and starts when the last of them arrives. Every schedule it returns is
-/// feasible (synchronous start, capability, durations, travel at full speed); any feasible
+/// capable agents, and starts when the last of them arrives, or at the not-before time. Every
+/// schedule it returns is feasible (synchronous start, capability, durations, travel times of
+/// the navigation model, not-before); any feasible
 /// schedule sorted by start time is an order it can be given, though its team choice is
 /// greedy.
 class routing_decoder {
@@ -145,7 +163,7 @@ class routing_decoder {
     for (std::size_t i : job.capable) buf_.emplace_back(arrival(i, j), i);
     const std::size_t k = job.required;
     std::nth_element(buf_.begin(), buf_.begin() + static_cast<std::ptrdiff_t>(k - 1), buf_.end());
-    const double end = buf_[k - 1].first + job.eta[0];
+    const double end = std::max(buf_[k - 1].first, in.not_before) + job.eta[0];
     if (commit)
       for (std::size_t m = 0; m < k; ++m) {
         avail_[buf_[m].second] = end;
@@ -186,7 +204,7 @@ class routing_decoder {
       for (std::size_t i : job.capable) buf_.emplace_back(arrival(i, j), i);
       const std::size_t k = std::min({job.required + extra[j], job.capable.size(), in.max_team(j)});
       std::nth_element(buf_.begin(), buf_.begin() + static_cast<std::ptrdiff_t>(k - 1), buf_.end());
-      const double start_time = buf_[k - 1].first;
+      const double start_time = std::max(buf_[k - 1].first, in.not_before);
       const double end = start_time + job.eta[k - job.required];
       for (std::size_t m = 0; m < k; ++m) {
         const std::size_t i = buf_[m].second;
@@ -221,8 +239,7 @@ class routing_decoder {
   }
   [[nodiscard]] double arrival(std::size_t i, std::size_t j) const noexcept {
     const routing_instance& in = *in_;
-    return at_[i] == no_index ? in.arrival0(i, j)
-                              : avail_[i] + in.dist(at_[i], j) * in.inv_speed[i];
+    return at_[i] == no_index ? in.arrival0(i, j) : avail_[i] + in.leg(i, at_[i], j);
   }
   void prepare(routing_schedule& out) const {
     const routing_instance& in = *in_;
@@ -377,11 +394,12 @@ struct heuristic_outcome {
   return out;
 }
 
-/// Lower bound on the makespan of any feasible schedule:
-///  - per job: its n_j-th earliest capable arrival plus its shortest duration;
+/// Lower bound on the makespan of any feasible schedule (t_nb the not-before time):
+///  - per job: max(its n_j-th earliest capable arrival, t_nb) plus its shortest duration;
 ///  - per set G of action groups (at most 2^6 sets): the agents capable of some job of G
-///    can work on G only after their earliest arrival e_i at one of its jobs, and each job
-///    costs at least min_k k eta_j(k) agent-seconds, so C >= (W(G) + sum e_i) / |N(G)|.
+///    can work on G only after max(e_i, t_nb), e_i their earliest arrival at one of its jobs,
+///    and each job costs at least min_k k eta_j(k) agent-seconds, so
+///    C >= (W(G) + sum max(e_i, t_nb)) / |N(G)|.
 [[nodiscard]] inline double routing_lower_bound(const routing_instance& in) {
   double lb = 0.0;
   std::vector<double> arr;
@@ -393,7 +411,8 @@ struct heuristic_outcome {
     for (std::size_t i : job.capable) arr.push_back(in.arrival0(i, j));
     std::nth_element(arr.begin(), arr.begin() + static_cast<std::ptrdiff_t>(job.required - 1),
                      arr.end());
-    lb = std::max(lb, arr[job.required - 1] + *std::min_element(job.eta.begin(), job.eta.end()));
+    lb = std::max(lb, std::max(arr[job.required - 1], in.not_before) +
+                          *std::min_element(job.eta.begin(), job.eta.end()));
     groups = std::max(groups, job.group + 1);
   }
   if (groups == 0 || groups > 6) return lb;
@@ -422,7 +441,7 @@ struct heuristic_outcome {
     std::size_t count = 0;
     for (double e : earliest)
       if (e < infinity) {
-        sum += e;
+        sum += std::max(e, in.not_before);
         ++count;
       }
     if (count > 0) lb = std::max(lb, (w + sum) / static_cast<double>(count));

@@ -7,21 +7,22 @@
 ///   y_ij in {0,1}       agent i serves job j (only for capable i)
 ///   x_i0j, x_ijl in {0,1}  agent i goes from its start to j, from j to l (its route)
 ///   z_jk in {0,1}       job j is served by exactly k agents, k in [n_j, K_j]
-///   T_j >= 0            start of job j;  C  makespan
+///   T_j >= t_nb         start of job j (t_nb: the not-before time);  C  makespan
 ///
 ///   min C
 ///   sum_i y_ij = sum_k k z_jk,  sum_k z_jk = 1                   (team size, n_j <= k)
 ///   x_i0j + sum_l x_ilj = y_ij,  sum_l x_ijl <= y_ij,  sum_j x_i0j <= 1   (one route each)
-///   T_j >= a_ij y_ij                          (a_ij: ready + straight travel from the start)
-///   T_l >= T_j + sum_k eta_jk z_jk + d_jl / v_i - M (1 - x_ijl)   (travel at full speed)
+///   T_j >= a_ij y_ij                  (a_ij: ready + T_nav of agent i from its start to s_j)
+///   T_l >= T_j + sum_k eta_jk z_jk + tau_ijl - M (1 - x_ijl)   (tau_ijl: T_nav of i, s_j to s_l)
 ///   C >= T_j + sum_k eta_jk z_jk,  C <= UB
 ///
 /// All team members are present at T_j (synchronous start) because each member's arrival
 /// is bounded by the route constraints. Durations are > 0, so the time constraints also
 /// rule out sub-tours (Miller-Tucker-Zemlin style). With E_l the earliest possible start of
-/// job l (its n_l-th capable arrival), E_l <= T_l <= UB - min_k eta_lk and the leg's
-/// M = UB - E_l + d_jl / v_i, valid because every T_j + eta_j <= C <= UB. There are
-/// |N| J^2 route variables, as the paper's complexity analysis (Sec. III-D) counts.
+/// job l (max of its n_l-th capable arrival and t_nb), E_l <= T_l <= UB - min_k eta_lk and
+/// the leg's M = UB - E_l + tau_ijl, valid because every T_j + eta_j <= C <= UB. There are
+/// up to |N| J^2 route variables (none for a leg the navigation model cannot travel), as the
+/// paper's complexity analysis (Sec. III-D) counts.
 
 #include <algorithm>
 #include <cstddef>
@@ -63,6 +64,7 @@ struct routing_milp {
     for (std::size_t i : in.jobs[j].capable) arr.push_back(in.arrival0(i, j));
     std::sort(arr.begin(), arr.end());
     if (arr.size() >= in.jobs[j].required) earliest[j] = arr[in.jobs[j].required - 1];
+    earliest[j] = std::max(earliest[j], in.not_before);
     shortest[j] = *std::min_element(in.jobs[j].eta.begin(), in.jobs[j].eta.end());
   }
 
@@ -82,7 +84,7 @@ struct routing_milp {
   for (std::size_t i = 0; i < N; ++i)
     for (std::size_t a = 0; a < J; ++a)
       for (std::size_t l = 0; l < J; ++l)
-        if (a != l && capable(i, a) && capable(i, l))
+        if (a != l && capable(i, a) && capable(i, l) && in.leg(i, a, l) < infinity)
           x[(i * J + a) * J + l] =
               b.add_variable({.upper = 1,
                               .integer = true,
@@ -154,7 +156,7 @@ struct routing_milp {
         row.push_back({out.t_col[j], -1.0});
         duration_terms(j, -1.0);
         // With the arc off, T_l - T_j - eta_j >= earliest_l - UB always holds.
-        const double leg = in.dist(j, l) * in.inv_speed[i];
+        const double leg = in.leg(i, j, l);
         const double big_m = std::max(0.0, ub - earliest[l] + leg);
         row.push_back({arc, -big_m});
         (void)b.add_row(
@@ -187,10 +189,10 @@ inline void schedule_fixed_teams(const routing_instance& in, std::span<const std
   out.total = 0.0;
   for (std::size_t j : order) {
     const std::size_t k = teams[j].size();
-    double start = 0.0;
+    double start = in.not_before;
     for (std::size_t i : teams[j])
-      start = std::max(start, at[i] == no_index ? in.arrival0(i, j)
-                                                : avail[i] + in.dist(at[i], j) * in.inv_speed[i]);
+      start =
+          std::max(start, at[i] == no_index ? in.arrival0(i, j) : avail[i] + in.leg(i, at[i], j));
     const double end = start + in.jobs[j].eta[k - in.jobs[j].required];
     for (std::size_t i : teams[j]) {
       avail[i] = end;
