@@ -335,7 +335,8 @@ TEST(CoveringFormation, LargerFleetsAgreeWithBruteForceOnTheCore) {
 TEST(RoleFormation, MatchesBruteForceOnTinyFleets) {
   std::mt19937 rng(6);
   int feasible = 0;
-  for (int rep = 0; rep < 120 / HULK_TEST_CASE_DIVISOR; ++rep) {
+  const int reps = 120 / HULK_TEST_CASE_DIVISOR;
+  for (int rep = 0; rep < reps; ++rep) {
     const formation_input in = random_input(rng, 3 + rep % 4, 1 + rep % 3, 2, rep % 2 == 1);
     const auto truth = brute_roles(in, 0.0);
     const auto f = form_subteams(in, {.semantics = formation_semantics::roles, .redundancy = 0.0});
@@ -349,7 +350,7 @@ TEST(RoleFormation, MatchesBruteForceOnTinyFleets) {
     EXPECT_NEAR(f.total_start, truth->total, 1e-5) << "instance " << rep;
     check_structure(in, f, 0.0, formation_semantics::roles);
   }
-  EXPECT_GT(feasible, 10);
+  EXPECT_GT(feasible, reps / 12);
 }
 
 // Issue 8, point 1: a SCENARIO delivery task (3 x delivery, 3 x grasping) needs three type-C

@@ -7,9 +7,7 @@
 /// reach the subteam's first new region (finite eq. 9 arrival); an extended existing
 /// subteam keeps its members (they count for it and for nobody else) and must be able to
 /// take them to its next region. The answer is exactly formation's feasibility with no
-/// deadline, decided on groups of interchangeable agents (team/detail/groups.hpp): first by
-/// a role flow (sufficient under covering: every role formation covers; exact under
-/// roles), then, under covering only if the flow falls short, by the group MILP.
+/// deadline (`team::can_cover`), asked on classes of interchangeable agents built once.
 ///
 /// Formability is monotone along the search tree (a child adds a subteam, raises a
 /// capacity, or extends an existing subteam, which pins its members): once a node cannot
@@ -28,9 +26,7 @@
 #include "hulk/assign/detail/problem.hpp"
 #include "hulk/core/capacity.hpp"
 #include "hulk/core/units.hpp"
-#include "hulk/team/detail/flow.hpp"
-#include "hulk/team/detail/covering.hpp"
-#include "hulk/team/detail/groups.hpp"
+#include "hulk/team/feasibility.hpp"
 
 namespace hulk::assign::detail {
 
@@ -111,86 +107,47 @@ class formability_oracle {
     const std::size_t nk = d.size(), na = p_.num_actions;
     const bool covering = p_.semantics == team::formation_semantics::covering;
     std::vector<int> extended_as(p_.subteams.size(), -1);
-    std::vector<capacity_vector> need(nk);
-    std::vector<std::uint64_t> short_of(nk, 0);
+    need_.assign(nk, {});
     for (std::size_t k = 0; k < nk; ++k) {
-      need[k] = d[k].req;
-      if (d[k].existing >= 0) {
-        const auto e = static_cast<std::size_t>(d[k].existing);
-        if (!members_reach_[e][static_cast<std::size_t>(d[k].first)]) return false;  // a member cannot follow
-        extended_as[e] = static_cast<int>(k);
-        if (covering) {
-          const auto& have = p_.subteams[e].members_cap;
-          for (std::size_t a = 0; a < na; ++a)
-            need[k][a] = need[k][a] > have[a] ? static_cast<capacity_vector::value_type>(need[k][a] - have[a]) : 0;
-        }
+      need_[k] = d[k].req;
+      if (d[k].existing < 0) continue;
+      const auto e = static_cast<std::size_t>(d[k].existing);
+      if (!members_reach_[e][static_cast<std::size_t>(d[k].first)]) return false;  // a member cannot follow
+      extended_as[e] = static_cast<int>(k);
+      if (covering) {  // the members already count for it
+        const auto& have = p_.subteams[e].members_cap;
+        for (std::size_t a = 0; a < na; ++a)
+          need_[k][a] = need_[k][a] > have[a] ? static_cast<capacity_vector::value_type>(need_[k][a] - have[a]) : 0;
       }
-      short_of[k] = team::detail::mask_of(need[k], na);
     }
-    // Groups: (capabilities, subteams it may serve). Under covering the members of extended
-    // subteams are already counted; under roles they may serve their own subteam only.
-    std::vector<team::detail::agent_group> groups;
+    // Classes for this node: under covering the members of extended subteams are counted
+    // already; under roles they may join their own subteam only.
+    classes_now_.clear();
     for (const agent_class& c : classes_) {
       const int own = c.existing >= 0 ? extended_as[static_cast<std::size_t>(c.existing)] : -1;
       if (covering && own >= 0) continue;
-      std::vector<double> cost(nk, infinity);
+      team::agent_class cl;
+      cl.caps = capability_set::from_mask(c.caps);
+      cl.count = c.rows.size();
+      cl.may_join.assign(nk, 0);
       bool any = false;
       for (std::size_t k = 0; k < nk; ++k) {
         if (own >= 0 && own != static_cast<int>(k)) continue;
-        if ((c.caps & short_of[k]) == 0 || !reaches(c, d[k].first)) continue;
-        cost[k] = 0.0;
+        if (!reaches(c, d[k].first)) continue;
+        cl.may_join[k] = 1;
         any = true;
       }
-      if (!any) continue;
-      auto g = std::find_if(groups.begin(), groups.end(),
-                            [&](const team::detail::agent_group& x) { return x.caps == c.caps && x.cost == cost; });
-      if (g == groups.end()) {
-        groups.push_back({c.caps, {}, std::move(cost)});
-        g = groups.end() - 1;
-      }
-      g->agents.insert(g->agents.end(), c.rows.begin(), c.rows.end());
+      if (any) classes_now_.push_back(std::move(cl));
     }
-    if (role_flow(groups, need, short_of, nk)) return true;
-    if (!covering) return false;
-    team::detail::group_problem gp;
-    gp.num_actions = na;
-    gp.num_subteams = nk;
-    gp.groups = std::move(groups);
-    gp.at_least = need;
-    gp.at_most.assign(nk, {});
-    gp.limited.assign(nk, 0);
-    gp.useful = short_of;
-    return team::detail::solve_groups(gp, team::detail::group_objective::feasibility).status == hulk::status::optimal;
-  }
-
-  /// source -> group (its size) -> (k, a) for a it can do and k it may serve -> sink (need).
-  bool role_flow(const std::vector<team::detail::agent_group>& groups, const std::vector<capacity_vector>& need,
-                 const std::vector<std::uint64_t>& short_of, std::size_t nk) const {
-    const std::size_t na = p_.num_actions, source = 0, sink = 1, g0 = 2, s0 = 2 + groups.size();
-    long total = 0;
-    for (std::size_t k = 0; k < nk; ++k)
-      for (std::size_t a = 0; a < na; ++a) total += need[k][a];
-    if (total == 0) return true;
-    team::detail::network net(s0 + nk * na);
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      net.add(source, g0 + g, static_cast<long>(groups[g].agents.size()), 0.0);
-      for (std::size_t k = 0; k < nk; ++k) {
-        if (!(groups[g].cost[k] < infinity)) continue;
-        const std::uint64_t m = groups[g].caps & short_of[k];
-        for (std::size_t a = 0; a < na; ++a)
-          if (((m >> a) & 1u) != 0) net.add(g0 + g, s0 + k * na + a, static_cast<long>(groups[g].agents.size()), 0.0);
-      }
-    }
-    for (std::size_t k = 0; k < nk; ++k)
-      for (std::size_t a = 0; a < na; ++a)
-        if (need[k][a] > 0) net.add(s0 + k * na + a, sink, need[k][a], 0.0);
-    return net.max_flow(source, sink) == total;
+    return team::can_cover(classes_now_, need_, na, p_.semantics);
   }
 
   const search_problem<P>& p_;
   std::size_t words_ = 0;
   std::vector<agent_class> classes_;
   std::vector<std::vector<char>> members_reach_;
+  std::vector<team::agent_class> classes_now_;
+  std::vector<capacity_vector> need_;
   std::unordered_map<std::string, bool> cache_;
   std::string key_;
   std::size_t checks_ = 0;

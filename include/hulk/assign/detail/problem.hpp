@@ -27,7 +27,7 @@
 #include "hulk/core/error.hpp"
 #include "hulk/task/navigation.hpp"
 #include "hulk/task/task_spec.hpp"
-#include "hulk/team/detail/flow.hpp"
+#include "hulk/team/feasibility.hpp"
 
 namespace hulk::assign::detail {
 
@@ -154,26 +154,6 @@ template <class P, class V>
   return p;
 }
 
-/// Under roles, whether distinct agents among `caps` can take every role of `req` (a
-/// bipartite matching, as a flow).
-[[nodiscard]] inline bool roles_coverable(const std::vector<capability_set>& caps, const capacity_vector& req,
-                                          std::size_t num_actions) {
-  const std::size_t n = caps.size(), source = 0, sink = 1, a0 = 2, s0 = 2 + n;
-  team::detail::network net(s0 + num_actions);
-  long need = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    net.add(source, a0 + i, 1, 0.0);
-    for (std::size_t a = 0; a < num_actions; ++a)
-      if (req[a] > 0 && caps[i].contains_index(a)) net.add(a0 + i, s0 + a, 1, 0.0);
-  }
-  for (std::size_t a = 0; a < num_actions; ++a)
-    if (req[a] > 0) {
-      net.add(s0 + a, sink, req[a], 0.0);
-      need += req[a];
-    }
-  return need == 0 || net.max_flow(source, sink) == need;
-}
-
 /// The second half of `make_search_problem`: assignable tasks, eq. (9) arrivals, gathering
 /// tables, travel, and the static bounds.
 template <Task T, Agent A, DurationFunction F, class Nav, class P>
@@ -203,8 +183,14 @@ template <Task T, Agent A, DurationFunction F, class Nav, class P>
         for (std::size_t a = 0; a < na; ++a)
           if (p.agents[r].caps.contains_index(a)) ++reach[a];
       }
-    if (!req[i].fits_in(reach)) dead[i] = 1;
-    else if (opt.semantics == team::formation_semantics::roles && !roles_coverable(reachers, req[i], na)) dead[i] = 1;
+    if (!req[i].fits_in(reach)) {
+      dead[i] = 1;
+    } else if (opt.semantics == team::formation_semantics::roles) {
+      std::vector<team::agent_class> one;
+      for (capability_set c : reachers) one.push_back({c, 1, {1}});
+      const capacity_vector need[] = {req[i]};
+      dead[i] = !team::can_cover(one, need, na, opt.semantics);
+    }
   }
   // A task after a dead one cannot start, and a together group starts whole or not at all.
   for (bool changed = true; changed;) {

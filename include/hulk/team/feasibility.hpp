@@ -1,0 +1,92 @@
+#pragma once
+/// @file
+/// Can subteams be formed at all? (paper, Sec. III-A.3: formation's feasibility with no
+/// deadline.) The assignment search asks it for every node (an assignment no formation can
+/// serve is useless) and per task (a task no subteam can serve is unassignable).
+///
+/// The fleet is given as classes of interchangeable agents (same capabilities, same subteams
+/// they may join). Exact under both readings of the bounds (team/types.hpp): a role flow
+/// (Boost.Graph max flow: source -> class -> (subteam, action) -> sink) decides `roles` and
+/// is sufficient for `covering` (every role formation covers); when it falls short under
+/// covering, the group MILP of detail/groups.hpp decides.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "hulk/core/capacity.hpp"
+#include "hulk/core/status.hpp"
+#include "hulk/core/units.hpp"
+#include "hulk/team/detail/covering.hpp"
+#include "hulk/team/detail/flow.hpp"
+#include "hulk/team/detail/groups.hpp"
+#include "hulk/team/types.hpp"
+
+namespace hulk::team {
+
+/// Interchangeable agents for a feasibility question.
+struct agent_class {
+  capability_set caps{};
+  std::size_t count = 0;
+  std::vector<char> may_join{};  ///< Per subteam: 1 when these agents may join it
+};
+
+/// True when disjoint members can be found from `classes` so that every subteam k has
+/// need[k] covered (each agent in at most one subteam): under `covering` a member counts
+/// for every action of need[k] it can perform, under `roles` for the one it takes.
+[[nodiscard]] inline bool can_cover(std::span<const agent_class> classes, std::span<const capacity_vector> need,
+                                    std::size_t num_actions, formation_semantics semantics) {
+  const std::size_t nk = need.size(), na = num_actions;
+  std::vector<std::uint64_t> short_of(nk);
+  long total = 0;
+  for (std::size_t k = 0; k < nk; ++k) {
+    short_of[k] = detail::mask_of(need[k], na);
+    for (std::size_t a = 0; a < na; ++a) total += need[k][a];
+  }
+  if (total == 0) return true;
+  // Role flow.
+  const std::size_t source = 0, sink = 1, c0 = 2, s0 = 2 + classes.size();
+  detail::network net(s0 + nk * na);
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    const agent_class& cl = classes[c];
+    if (cl.count == 0) continue;
+    net.add(source, c0 + c, static_cast<long>(cl.count), 0.0);
+    for (std::size_t k = 0; k < nk; ++k) {
+      if (k >= cl.may_join.size() || !cl.may_join[k]) continue;
+      const std::uint64_t m = cl.caps.mask() & short_of[k];
+      for (std::size_t a = 0; a < na; ++a)
+        if (((m >> a) & 1u) != 0) net.add(c0 + c, s0 + k * na + a, static_cast<long>(cl.count), 0.0);
+    }
+  }
+  for (std::size_t k = 0; k < nk; ++k)
+    for (std::size_t a = 0; a < na; ++a)
+      if (need[k][a] > 0) net.add(s0 + k * na + a, sink, need[k][a], 0.0);
+  if (net.max_flow(source, sink) == total) return true;
+  if (semantics == formation_semantics::roles) return false;
+  // Covering: the exact group problem.
+  detail::group_problem gp;
+  gp.num_actions = na;
+  gp.num_subteams = nk;
+  gp.at_least.assign(need.begin(), need.end());
+  gp.at_most.assign(nk, {});
+  gp.limited.assign(nk, 0);
+  gp.useful = short_of;
+  for (const agent_class& cl : classes) {
+    if (cl.count == 0) continue;
+    detail::agent_group g;
+    g.caps = cl.caps.mask();
+    g.agents.assign(cl.count, 0);  // only the count matters here
+    g.cost.assign(nk, infinity);
+    bool any = false;
+    for (std::size_t k = 0; k < nk; ++k)
+      if (k < cl.may_join.size() && cl.may_join[k] && (g.caps & short_of[k]) != 0) {
+        g.cost[k] = 0.0;
+        any = true;
+      }
+    if (any) gp.groups.push_back(std::move(g));
+  }
+  return detail::solve_groups(gp, detail::group_objective::feasibility).status == hulk::status::optimal;
+}
+
+}  // namespace hulk::team
