@@ -46,9 +46,12 @@ instance make_instance(int n_agents, int n_tasks, unsigned seed) {
     a.id = hulk::agent_id{i};
     a.pos = i % 2 == 0 ? Eigen::Vector2d(3, 3) : Eigen::Vector2d(27, 22);
     a.free_pos = a.pos;
-    if (i < type_a) a.caps = capability_set{action_id{perception}, action_id{delivery}};
-    else if (i < type_a + type_b) a.caps = capability_set{action_id{perception}, action_id{grasping}};
-    else a.caps = capability_set{action_id{delivery}, action_id{grasping}};
+    if (i < type_a)
+      a.caps = capability_set{action_id{perception}, action_id{delivery}};
+    else if (i < type_a + type_b)
+      a.caps = capability_set{action_id{perception}, action_id{grasping}};
+    else
+      a.caps = capability_set{action_id{delivery}, action_id{grasping}};
     in.agents.push_back(a);
   }
   in.tasks.reserve(static_cast<std::size_t>(n_tasks));
@@ -56,9 +59,14 @@ instance make_instance(int n_agents, int n_tasks, unsigned seed) {
     task t;
     t.area.center = Eigen::Vector2d(ux(rng), uy(rng));
     t.area.radius = 3.0;
-    std::uniform_int_distribution<int> count(kind == 0 ? 10 : kind == 1 ? 12 : 14, kind == 0 ? 16 : kind == 1 ? 18 : 20);
+    std::uniform_int_distribution<int> count(kind == 0   ? 10
+                                             : kind == 1 ? 12
+                                                         : 14,
+                                             kind == 0   ? 16
+                                             : kind == 1 ? 18
+                                                         : 20);
     const int subtasks = count(rng);
-    t.kind = kind == 2 ? hulk::task_kind::dynamic_known
+    t.kind = kind == 2                      ? hulk::task_kind::dynamic_known
              : kind == 1 && unit(rng) < 0.5 ? hulk::task_kind::static_unknown
                                             : hulk::task_kind::static_known;
     for (int j = 0; j < subtasks; ++j) {
@@ -67,7 +75,8 @@ instance make_instance(int n_agents, int n_tasks, unsigned seed) {
         s.required = 1 + static_cast<std::size_t>(unit(rng) < 0.5);
         s.action = action_id{perception};
       } else {
-        s.required = kind == 0 ? 1 + static_cast<std::size_t>(3 * unit(rng) * 0.999) : 2 + static_cast<std::size_t>(unit(rng) < 0.5);
+        s.required = kind == 0 ? 1 + static_cast<std::size_t>(3 * unit(rng) * 0.999)
+                               : 2 + static_cast<std::size_t>(unit(rng) < 0.5);
         s.action = action_id{unit(rng) < 0.5 ? delivery : grasping};
       }
       s.location = t.area.center;
@@ -78,7 +87,8 @@ instance make_instance(int n_agents, int n_tasks, unsigned seed) {
   };
   int mission = 0;
   while (static_cast<int>(in.tasks.size()) + 3 <= n_tasks) {
-    const int chains = std::min((n_tasks - static_cast<int>(in.tasks.size())) / 3, 2 + static_cast<int>(unit(rng) < 0.5));
+    const int chains = std::min((n_tasks - static_cast<int>(in.tasks.size())) / 3,
+                                2 + static_cast<int>(unit(rng) < 0.5));
     std::vector<int> dels;
     for (int c = 0; c < chains; ++c) {
       const int d = add_task(0), s = add_task(1), k = add_task(2);
@@ -119,8 +129,8 @@ instance make_instance(int n_agents, int n_tasks, unsigned seed) {
   return in;
 }
 
-hulk::assign::assignment_problem<task, agent> problem_of(const instance& in,
-                                                        const std::vector<hulk::assign::active_subteam>& subteams = {}) {
+hulk::assign::assignment_problem<task, agent> problem_of(
+    const instance& in, const std::vector<hulk::assign::active_subteam>& subteams = {}) {
   hulk::assign::assignment_problem<task, agent> p;
   p.num_actions = 3;
   p.tasks = in.entries;
@@ -132,8 +142,8 @@ hulk::assign::assignment_problem<task, agent> problem_of(const instance& in,
 }
 
 template <class Result>
-void record(benchmark::State& state, const Result& r, double& nodes, double& search_s, double& form_s,
-            double& optimal, double& calls) {
+void record(benchmark::State& state, const Result& r, double& nodes, double& search_s,
+            double& form_s, double& optimal, double& calls) {
   if (r.status == hulk::status::infeasible) state.SkipWithError("no feasible assignment");
   nodes += static_cast<double>(r.stats.search.nodes_expanded);
   search_s += r.stats.search_time_s;
@@ -142,7 +152,8 @@ void record(benchmark::State& state, const Result& r, double& nodes, double& sea
   ++calls;
 }
 
-void counters(benchmark::State& state, double nodes, double search_s, double form_s, double optimal, double calls) {
+void counters(benchmark::State& state, double nodes, double search_s, double form_s, double optimal,
+              double calls) {
   state.counters["nodes"] = nodes / calls;
   state.counters["us/node"] = nodes > 0 ? 1e6 * search_s / nodes : 0.0;
   state.counters["search_ms"] = 1e3 * search_s / calls;
@@ -202,7 +213,8 @@ void BM_Replan(benchmark::State& state) {
   for (auto& e : in.entries)
     if (e.state == hulk::assign::task_state::pending && e.together_group >= 0)
       for (const auto& f : in.entries)
-        if (f.state == hulk::assign::task_state::executing && f.together_group == e.together_group) {
+        if (f.state == hulk::assign::task_state::executing &&
+            f.together_group == e.together_group) {
           e.together_group = -1;
           break;
         }
@@ -228,6 +240,10 @@ void arguments(benchmark::internal::Benchmark* b) {
       for (int h : {4, 6, 8}) b->Args({n, t, h});
 }
 BENCHMARK(BM_AssignAndForm)->Apply(arguments)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Replan)->Args({80, 30, 6})->Args({150, 80, 6})->Args({1000, 300, 6})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Replan)
+    ->Args({80, 30, 6})
+    ->Args({150, 80, 6})
+    ->Args({1000, 300, 6})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -64,10 +64,10 @@ struct task_profile {
 /// The profile of `task`, with `eta` its duration function. `largest` bounds the capacity
 /// per action a subteam can have (tables stop there); all zero means the requirement.
 template <Task T, DurationFunction F>
-[[nodiscard]] task_profile make_profile(const T& task, const F& eta, std::size_t num_actions,
-                                        const estimate_options& opt = {},
-                                        const capacity_vector& largest = {},
-                                        team::formation_semantics semantics = team::formation_semantics::covering) {
+[[nodiscard]] task_profile make_profile(
+    const T& task, const F& eta, std::size_t num_actions, const estimate_options& opt = {},
+    const capacity_vector& largest = {},
+    team::formation_semantics semantics = team::formation_semantics::covering) {
   task_profile p;
   p.num_actions = num_actions;
   p.semantics = semantics;
@@ -80,8 +80,8 @@ template <Task T, DurationFunction F>
   task_traits<T>::for_each_subtask(task, [&](std::size_t n, std::size_t a, const auto&) {
     capacity_vector::check_action(a);
     if (a >= p.num_actions) p.num_actions = a + 1;
-    p.requirement[a] = std::max<capacity_vector::value_type>(p.requirement[a],
-                                                             static_cast<capacity_vector::value_type>(n));
+    p.requirement[a] = std::max<capacity_vector::value_type>(
+        p.requirement[a], static_cast<capacity_vector::value_type>(n));
     const double w = static_cast<double>(n) * (static_cast<double>(eta(n, a, n)) + p.travel);
     p.work[a] += w;
     p.total_work += w;
@@ -94,7 +94,8 @@ template <Task T, DurationFunction F>
     for (const item& it : items) {
       if (it.action != a) continue;
       for (std::size_t m = lo; m <= hi; ++m)
-        p.longest[a][m - lo] = std::max(p.longest[a][m - lo], static_cast<double>(eta(it.required, a, m)));
+        p.longest[a][m - lo] =
+            std::max(p.longest[a][m - lo], static_cast<double>(eta(it.required, a, m)));
     }
   }
   if (task_traits<T>::kind(task) == task_kind::static_unknown) {
@@ -126,7 +127,8 @@ template <Task T, DurationFunction F>
   }
   const std::size_t size = p.semantics == team::formation_semantics::covering ? widest : members;
   const double team = static_cast<double>(std::max<std::size_t>(1, size));
-  if (p.semantics == team::formation_semantics::covering) longest = std::max(longest, action_work / team);
+  if (p.semantics == team::formation_semantics::covering)
+    longest = std::max(longest, action_work / team);
   return longest + p.sweep / team;
 }
 

@@ -25,11 +25,11 @@ namespace hulk::assign {
 /// (the successors of an executing task cannot start before it): there is no default, and
 /// `hulk::invalid_argument` is thrown for a non-finite answer. Finished predecessors are
 /// dropped (they constrain nothing any more; the task graph fails the dependents of a failed
-/// task, so no pending task follows a failed or cancelled one). Only the pending members of a together group
-/// still have to start together. The entries point into the graph's payloads, so the graph
-/// must outlive them and must not change while they are used.
+/// task, so no pending task follows a failed or cancelled one). Only the pending members of a
+/// together group still have to start together. The entries point into the graph's payloads, so the
+/// graph must outlive them and must not change while they are used.
 template <Task T, class ExpectedEnd>
-  requires std::is_invocable_r_v<time_point, const ExpectedEnd&, task_id>
+requires std::is_invocable_r_v<time_point, const ExpectedEnd&, task_id>
 [[nodiscard]] std::vector<task_entry<T>> entries_from_graph(const hulk::task::task_graph<T>& graph,
                                                             const ExpectedEnd& expected_end) {
   std::vector<task_entry<T>> out;
@@ -47,7 +47,8 @@ template <Task T, class ExpectedEnd>
                                " has no finite expected end");
     }
     for (task_id p : graph.predecessors(t))
-      if (graph.state(p) == task_state::pending || graph.state(p) == task_state::executing) e.before.push_back(p);
+      if (graph.state(p) == task_state::pending || graph.state(p) == task_state::executing)
+        e.before.push_back(p);
     if (e.state == task_state::pending) {
       std::size_t pending = 0;
       for (task_id m : graph.together_group(t)) pending += graph.state(m) == task_state::pending;

@@ -42,7 +42,8 @@ template <class P>
     in.ids.push_back(ag.id);
     in.caps.push_back(ag.caps);
   }
-  in.start.resize(static_cast<Eigen::Index>(p.agents.size()), static_cast<Eigen::Index>(a.subteams.size()));
+  in.start.resize(static_cast<Eigen::Index>(p.agents.size()),
+                  static_cast<Eigen::Index>(a.subteams.size()));
   for (std::size_t k = 0; k < a.subteams.size(); ++k) {
     const planned_subteam& s = a.subteams[k];
     const int first = search_index.at(s.tasks.front());
@@ -65,13 +66,14 @@ template <class P>
 /// names the tasks beyond the fleet); optimal with no subteams when nothing is pending.
 template <Task T, Agent A, DurationFunction F, class Nav, StopCondition Stop = never_stop,
           class Observer = null_observer>
-  requires NavigationModel<Nav, A>
+requires NavigationModel<Nav, A>
 [[nodiscard]] plan_result<position_of<A>> plan(const assignment_problem<T, A, F, Nav>& problem,
                                                const plan_options& opt = {}, const Stop& stop = {},
                                                Observer&& observer = {}) {
-  static_assert(SearchObserver<std::remove_cvref_t<Observer>>,
-                "hulk::assign: the observer declares no known hook (on_node_expanded, on_node_pruned, "
-                "on_incumbent), or one with the wrong parameter type; a misspelt hook would never be called");
+  static_assert(
+      SearchObserver<std::remove_cvref_t<Observer>>,
+      "hulk::assign: the observer declares no known hook (on_node_expanded, on_node_pruned, "
+      "on_incumbent), or one with the wrong parameter type; a misspelt hook would never be called");
   using P = position_of<A>;
   plan_result<P> out;
   stopwatch watch;
@@ -85,18 +87,22 @@ template <Task T, Agent A, DurationFunction F, class Nav, StopCondition Stop = n
   out.best_per_k = search.best_per_k;
   watch.restart();
   std::map<task_id, int> search_index;
-  for (std::size_t t = 0; t < p.tasks.size(); ++t) search_index.emplace(p.tasks[t].id, static_cast<int>(t));
+  for (std::size_t t = 0; t < p.tasks.size(); ++t)
+    search_index.emplace(p.tasks[t].id, static_cast<int>(t));
   if (search.ranked.empty()) {
     out.status = search.status;
-    if (out.status == hulk::status::optimal) out.chosen = search.best;  // nothing pending
-    else out.message = p.tasks.empty() ? "no pending task can be served by the usable fleet"
-                                       : "no assignment of the pending tasks can be formed";
+    if (out.status == hulk::status::optimal)
+      out.chosen = search.best;  // nothing pending
+    else
+      out.message = p.tasks.empty() ? "no pending task can be served by the usable fleet"
+                                    : "no assignment of the pending tasks can be formed";
     return out;
   }
   // The search only returns formable assignments; the first ranked one forms unless the
   // formation's exact subproblems fail numerically, in which case the next one is tried.
   for (const assignment& a : search.ranked) {
-    team::formation_result f = team::form_subteams(detail::formation_of(p, a, search_index), opt.formation);
+    team::formation_result f =
+        team::form_subteams(detail::formation_of(p, a, search_index), opt.formation);
     out.stats.formation_milp_solves += f.milp_solves;
     if (f.status != hulk::status::optimal) {
       out.message = f.message;
@@ -113,7 +119,8 @@ template <Task T, Agent A, DurationFunction F, class Nav, StopCondition Stop = n
         next = team_id{next.value() + 1};
       }
       out.chosen.subteams[k].id = s.schedule.id;
-      for (task_id t : s.schedule.tasks) s.regions.push_back(p.tasks[static_cast<std::size_t>(search_index.at(t))].center);
+      for (task_id t : s.schedule.tasks)
+        s.regions.push_back(p.tasks[static_cast<std::size_t>(search_index.at(t))].center);
       s.members = f.subteams[k];
       for (const team::member& m : s.members)
         if (!m.redundant) s.gathered = std::max(s.gathered, m.start);

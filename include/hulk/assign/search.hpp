@@ -67,8 +67,8 @@ namespace detail {
 
 /// The search on a built problem (shared by `assign_tasks` and `plan`).
 template <class P, StopCondition Stop, class Observer>
-[[nodiscard]] assignment_result run_search(const search_problem<P>& p, const search_options& opt, const Stop& stop,
-                                           Observer& obs) {
+[[nodiscard]] assignment_result run_search(const search_problem<P>& p, const search_options& opt,
+                                           const Stop& stop, Observer& obs) {
   stopwatch watch;
   const std::size_t horizon = opt.infinite_horizon ? p.tasks.size() : opt.horizon;
   std::size_t max_k = opt.max_subteams == 0 ? horizon : opt.max_subteams;
@@ -76,7 +76,8 @@ template <class P, StopCondition Stop, class Observer>
   std::size_t target = std::min(horizon, p.tasks.size());
   assignment_result result;
   if (target == 0 || max_k == 0) {
-    result.status = p.tasks.empty() && p.unassignable.empty() ? hulk::status::optimal : hulk::status::infeasible;
+    result.status = p.tasks.empty() && p.unassignable.empty() ? hulk::status::optimal
+                                                              : hulk::status::infeasible;
     result.best.progress = p.pending_work / p.fleet_size;
     result.best.makespan = 0.0;
     result.best.xi = result.best.progress;
@@ -117,13 +118,14 @@ template <class P, StopCondition Stop, class Observer>
 /// `incumbent_event` (see `SearchObserver`).
 template <Task T, Agent A, DurationFunction F, class Nav, StopCondition Stop = never_stop,
           class Observer = null_observer>
-  requires NavigationModel<Nav, A>
+requires NavigationModel<Nav, A>
 [[nodiscard]] assignment_result assign_tasks(const assignment_problem<T, A, F, Nav>& problem,
                                              const search_options& opt = {}, const Stop& stop = {},
                                              Observer&& observer = {}) {
-  static_assert(SearchObserver<std::remove_cvref_t<Observer>>,
-                "hulk::assign: the observer declares no known hook (on_node_expanded, on_node_pruned, "
-                "on_incumbent), or one with the wrong parameter type; a misspelt hook would never be called");
+  static_assert(
+      SearchObserver<std::remove_cvref_t<Observer>>,
+      "hulk::assign: the observer declares no known hook (on_node_expanded, on_node_pruned, "
+      "on_incumbent), or one with the wrong parameter type; a misspelt hook would never be called");
   stopwatch watch;
   const auto p = detail::make_search_problem(problem, opt);
   assignment_result r = detail::run_search(p, opt, stop, observer);

@@ -128,8 +128,9 @@ struct planned_subteam {
   /// allocated id (`first_new_team` + j) in a plan.
   team_id id{};
   bool existing = false;
-  std::vector<task_id> tasks{};     ///< The new sequence w_k^1 .. w_k^{L_k} (executing prefix excluded)
-  capacity_vector capacity{};       ///< m_k (eq. 6) over the new tasks
+  std::vector<task_id>
+      tasks{};                 ///< The new sequence w_k^1 .. w_k^{L_k} (executing prefix excluded)
+  capacity_vector capacity{};  ///< m_k (eq. 6) over the new tasks
   std::vector<time_point> start{};  ///< Estimated start of each task
   std::vector<time_point> end{};    ///< Estimated end t_e of each task
 };
@@ -185,9 +186,9 @@ struct task_plan {
 template <class P = Eigen::Vector2d>
 struct formed_subteam {
   planned_subteam schedule{};
-  std::vector<P> regions{};                ///< Centres of its tasks' regions, in order
-  std::vector<team::member> members{};     ///< By increasing agent row
-  time_point gathered = 0.0;               ///< Latest start t_ik of its required members
+  std::vector<P> regions{};             ///< Centres of its tasks' regions, in order
+  std::vector<team::member> members{};  ///< By increasing agent row
+  time_point gathered = 0.0;            ///< Latest start t_ik of its required members
 };
 
 struct [[nodiscard]] plan_statistics {
@@ -231,17 +232,29 @@ struct incumbent_event {
 
 namespace detail {
 template <class O, class E>
-concept calls_node_expanded = requires(O& o, const E& e) { o.on_node_expanded(e); };
+concept calls_node_expanded = requires(O& o, const E& e) {
+  o.on_node_expanded(e);
+};
 template <class O>
-concept names_node_expanded = requires { &O::on_node_expanded; };
+concept names_node_expanded = requires {
+  &O::on_node_expanded;
+};
 template <class O, class E>
-concept calls_node_pruned = requires(O& o, const E& e) { o.on_node_pruned(e); };
+concept calls_node_pruned = requires(O& o, const E& e) {
+  o.on_node_pruned(e);
+};
 template <class O>
-concept names_node_pruned = requires { &O::on_node_pruned; };
+concept names_node_pruned = requires {
+  &O::on_node_pruned;
+};
 template <class O, class E>
-concept calls_incumbent = requires(O& o, const E& e) { o.on_incumbent(e); };
+concept calls_incumbent = requires(O& o, const E& e) {
+  o.on_incumbent(e);
+};
 template <class O>
-concept names_incumbent = requires { &O::on_incumbent; };
+concept names_incumbent = requires {
+  &O::on_incumbent;
+};
 }  // namespace detail
 
 /// An observer of the assignment search (Boost.Graph-style visitor).
@@ -254,12 +267,18 @@ concept names_incumbent = requires { &O::on_incumbent; };
 /// *Semantic*: hooks may record but must not throw.
 /// *Models*: `null_observer`; tests/unit/assign's counting observers.
 template <class O>
-concept SearchObserver =
-    std::same_as<std::remove_cvref_t<O>, null_observer> ||
-    ((!detail::names_node_expanded<O> || detail::calls_node_expanded<O, node_expanded_event>) &&
-     (!detail::names_node_pruned<O> || detail::calls_node_pruned<O, node_pruned_event>) &&
-     (!detail::names_incumbent<O> || detail::calls_incumbent<O, incumbent_event>) &&
-     (detail::calls_node_expanded<O, node_expanded_event> || detail::calls_node_pruned<O, node_pruned_event> ||
-      detail::calls_incumbent<O, incumbent_event>));
+concept SearchObserver = std::same_as<std::remove_cvref_t<O>, null_observer> ||
+    ((!detail::names_node_expanded<O> || detail::calls_node_expanded<O, node_expanded_event>)&&(
+        !detail::names_node_pruned<O> ||
+        detail::calls_node_pruned<
+            O, node_pruned_event>)&&(!detail::names_incumbent<O> ||
+                                     detail::calls_incumbent<
+                                         O, incumbent_event>)&&(detail::
+                                                                    calls_node_expanded<
+                                                                        O, node_expanded_event> ||
+                                                                detail::calls_node_pruned<
+                                                                    O, node_pruned_event> ||
+                                                                detail::calls_incumbent<
+                                                                    O, incumbent_event>));
 
 }  // namespace hulk::assign

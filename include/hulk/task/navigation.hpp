@@ -48,7 +48,7 @@ concept speed_navigation = requires(const N& nav, const P& p, double speed) {
 
 /// T_nav(from, to) for `agent` under `nav` (see the file comment for the two forms).
 template <class Nav, Agent A, class P>
-  requires detail::agent_aware_navigation<Nav, A, P> || detail::speed_navigation<Nav, P>
+requires detail::agent_aware_navigation<Nav, A, P> || detail::speed_navigation<Nav, P>
 [[nodiscard]] duration travel_time(const Nav& nav, const A& agent, const P& from, const P& to) {
   if constexpr (detail::agent_aware_navigation<Nav, A, P>)
     return static_cast<duration>(nav.travel_time(agent, from, to));

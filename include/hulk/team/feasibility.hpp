@@ -114,13 +114,7 @@ struct agent_class {
     if (semantics == formation_semantics::roles) return false;
   }
   // Covering: the exact group problem.
-  detail::group_problem gp;
-  gp.num_actions = na;
-  gp.num_subteams = nk;
-  gp.at_least.assign(need.begin(), need.end());
-  gp.at_most.assign(nk, {});
-  gp.limited.assign(nk, 0);
-  gp.useful = short_of;
+  detail::group_problem gp = detail::covering_problem(na, {need.begin(), need.end()}, short_of);
   for (const agent_class& cl : classes) {
     if (cl.count == 0) continue;
     detail::agent_group g;

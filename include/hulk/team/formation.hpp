@@ -44,36 +44,40 @@ namespace hulk::team {
 inline void check_input(const formation_input& in) {
   const std::size_t n = in.caps.size();
   if (in.num_actions > max_capacity_actions)
-    throw invalid_argument("form_subteams: " + std::to_string(in.num_actions) + " actions exceed the limit of " +
-                           std::to_string(max_capacity_actions));
+    throw invalid_argument("form_subteams: " + std::to_string(in.num_actions) +
+                           " actions exceed the limit of " + std::to_string(max_capacity_actions));
   if (in.ids.size() != n)
-    throw invalid_argument("form_subteams: " + std::to_string(in.ids.size()) + " ids for " + std::to_string(n) +
-                           " agents");
+    throw invalid_argument("form_subteams: " + std::to_string(in.ids.size()) + " ids for " +
+                           std::to_string(n) + " agents");
   if (static_cast<std::size_t>(in.start.rows()) != n ||
       static_cast<std::size_t>(in.start.cols()) != in.requests.size())
-    throw invalid_argument("form_subteams: the start-time matrix is " + std::to_string(in.start.rows()) + " x " +
-                           std::to_string(in.start.cols()) + ", expected " + std::to_string(n) + " agents x " +
-                           std::to_string(in.requests.size()) + " subteams");
+    throw invalid_argument("form_subteams: the start-time matrix is " +
+                           std::to_string(in.start.rows()) + " x " +
+                           std::to_string(in.start.cols()) + ", expected " + std::to_string(n) +
+                           " agents x " + std::to_string(in.requests.size()) + " subteams");
   for (Eigen::Index i = 0; i < in.start.rows(); ++i)
     for (Eigen::Index k = 0; k < in.start.cols(); ++k)
       if (!(in.start(i, k) >= 0.0))
-        throw invalid_argument("form_subteams: start time of agent " + std::to_string(in.ids[static_cast<std::size_t>(i)].value()) +
-                               " at subteam " + std::to_string(k) + " is " + std::to_string(in.start(i, k)) +
-                               " (must be >= 0, or infinity)");
+        throw invalid_argument("form_subteams: start time of agent " +
+                               std::to_string(in.ids[static_cast<std::size_t>(i)].value()) +
+                               " at subteam " + std::to_string(k) + " is " +
+                               std::to_string(in.start(i, k)) + " (must be >= 0, or infinity)");
   std::vector<agent_id> sorted = in.ids;
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t q = 1; q < sorted.size(); ++q)
     if (sorted[q] == sorted[q - 1])
-      throw invalid_argument("form_subteams: agent id " + std::to_string(sorted[q].value()) + " appears twice");
+      throw invalid_argument("form_subteams: agent id " + std::to_string(sorted[q].value()) +
+                             " appears twice");
   std::vector<int> pinned(n, -1);
   for (std::size_t k = 0; k < in.requests.size(); ++k)
     for (std::size_t i : in.requests[k].pinned) {
       if (i >= n)
-        throw invalid_argument("form_subteams: subteam " + std::to_string(k) + " pins agent row " + std::to_string(i) +
-                               " of " + std::to_string(n));
+        throw invalid_argument("form_subteams: subteam " + std::to_string(k) + " pins agent row " +
+                               std::to_string(i) + " of " + std::to_string(n));
       if (pinned[i] >= 0)
-        throw invalid_argument("form_subteams: agent " + std::to_string(in.ids[i].value()) + " is pinned to subteams " +
-                               std::to_string(pinned[i]) + " and " + std::to_string(k));
+        throw invalid_argument("form_subteams: agent " + std::to_string(in.ids[i].value()) +
+                               " is pinned to subteams " + std::to_string(pinned[i]) + " and " +
+                               std::to_string(k));
       pinned[i] = static_cast<int>(k);
     }
 }
@@ -84,16 +88,15 @@ inline void check_input(const formation_input& in) {
 [[nodiscard]] inline formation_result form_subteams(const formation_input& in,
                                                     const formation_options& opt = {}) {
   check_input(in);
-  if (!(opt.redundancy >= 0.0))
-    throw invalid_argument("form_subteams: redundancy must be >= 0");
+  if (!(opt.redundancy >= 0.0)) throw invalid_argument("form_subteams: redundancy must be >= 0");
   for (std::size_t k = 0; k < in.requests.size(); ++k)
     for (std::size_t i : in.requests[k].pinned)
       if (!(in.start(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) < infinity)) {
         formation_result out;
         out.subteams.assign(in.requests.size(), {});
         out.subteam_of.assign(in.caps.size(), -1);
-        out.message = "pinned member " + std::to_string(in.ids[i].value()) + " of subteam " + std::to_string(k) +
-                      " cannot reach its next region";
+        out.message = "pinned member " + std::to_string(in.ids[i].value()) + " of subteam " +
+                      std::to_string(k) + " cannot reach its next region";
         return out;
       }
   return opt.semantics == formation_semantics::covering ? detail::form_covering(in, opt)
@@ -106,7 +109,7 @@ inline void check_input(const formation_input& in) {
 /// from the agents (`agent_id_of`: their own, or their index). Throws
 /// `hulk::invalid_argument` when `first_regions` and `requests` differ in size.
 template <Agent A, class Nav = straight_line_navigation>
-  requires NavigationModel<Nav, A>
+requires NavigationModel<Nav, A>
 [[nodiscard]] formation_input make_formation_input(std::span<const A> agents,
                                                    std::vector<subteam_request> requests,
                                                    std::span<const position_of<A>> first_regions,
@@ -114,17 +117,19 @@ template <Agent A, class Nav = straight_line_navigation>
                                                    const Nav& nav = {},
                                                    std::span<const agent_id> unavailable = {}) {
   if (first_regions.size() != requests.size())
-    throw invalid_argument("make_formation_input: " + std::to_string(first_regions.size()) + " regions for " +
-                           std::to_string(requests.size()) + " requests");
+    throw invalid_argument("make_formation_input: " + std::to_string(first_regions.size()) +
+                           " regions for " + std::to_string(requests.size()) + " requests");
   formation_input in;
   in.num_actions = num_actions;
   in.requests = std::move(requests);
-  in.start.resize(static_cast<Eigen::Index>(agents.size()), static_cast<Eigen::Index>(in.requests.size()));
+  in.start.resize(static_cast<Eigen::Index>(agents.size()),
+                  static_cast<Eigen::Index>(in.requests.size()));
   for (std::size_t i = 0; i < agents.size(); ++i) {
     const A& a = agents[i];
     in.ids.push_back(agent_id_of(a, i));
     in.caps.push_back(agent_traits<A>::capabilities(a));
-    const bool out = std::find(unavailable.begin(), unavailable.end(), in.ids.back()) != unavailable.end();
+    const bool out =
+        std::find(unavailable.begin(), unavailable.end(), in.ids.back()) != unavailable.end();
     for (std::size_t k = 0; k < in.requests.size(); ++k)
       in.start(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) =
           out ? infinity : arrival_time(nav, a, first_regions[k], now);

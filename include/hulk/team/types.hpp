@@ -59,8 +59,8 @@ struct subteam_request {
 /// The fleet as formation sees it: plain data, one row per agent.
 struct formation_input {
   std::size_t num_actions = 0;
-  std::vector<agent_id> ids{};          ///< Per agent (distinct).
-  std::vector<capability_set> caps{};   ///< A_i per agent.
+  std::vector<agent_id> ids{};         ///< Per agent (distinct).
+  std::vector<capability_set> caps{};  ///< A_i per agent.
   /// start(i, k) = t_ik (eq. 9): when agent i can start subteam k's first task; infinity
   /// when it cannot get there (never counted for k). Rows: agents, columns: requests.
   Eigen::MatrixXd start{};
@@ -69,7 +69,7 @@ struct formation_input {
 
 struct member {
   agent_id agent{};
-  std::size_t index = 0;  ///< Row of the agent in `formation_input`.
+  std::size_t index = 0;   ///< Row of the agent in `formation_input`.
   time_point start = 0.0;  ///< t_ik
   bool redundant = false;  ///< Recruited in step 3, beyond the lower bounds.
   bool pinned = false;     ///< Stayed from the existing subteam.
@@ -84,7 +84,7 @@ struct member {
 struct [[nodiscard]] formation_result {
   hulk::status status = hulk::status::infeasible;
   std::vector<std::vector<member>> subteams{};  ///< Per request, by increasing agent row.
-  std::vector<int> subteam_of{};  ///< Per agent row: its request, or -1.
+  std::vector<int> subteam_of{};                ///< Per agent row: its request, or -1.
   time_point latest_start = 0.0;  ///< T* over the non-redundant members (pinned included)
   double total_start = 0.0;       ///< Sum of their t_ik
   std::size_t redundant = 0;      ///< Members recruited in step 3

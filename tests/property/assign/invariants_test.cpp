@@ -33,8 +33,9 @@ TEST(AssignInvariants, RandomInstancesKeepEveryRelationAndBound) {
     ++checked;
     const auto& a = res.chosen;
     auto row = [&](hulk::agent_id id) {
-      return static_cast<std::size_t>(
-          std::find_if(in.agents.begin(), in.agents.end(), [&](const agent& x) { return x.id == id; }) - in.agents.begin());
+      return static_cast<std::size_t>(std::find_if(in.agents.begin(), in.agents.end(),
+                                                   [&](const agent& x) { return x.id == id; }) -
+                                      in.agents.begin());
     };
     auto usable = [&](hulk::agent_id id) {
       return std::find(in.unavailable.begin(), in.unavailable.end(), id) == in.unavailable.end();
@@ -51,7 +52,8 @@ TEST(AssignInvariants, RandomInstancesKeepEveryRelationAndBound) {
       for (std::size_t l = 0; l < s.tasks.size(); ++l) {
         const auto id = s.tasks[l];
         const auto& e = in.entries[id.index()];
-        ASSERT_EQ(e.state, task_state::pending) << "rep " << rep << ": a non-pending task was assigned";
+        ASSERT_EQ(e.state, task_state::pending)
+            << "rep " << rep << ": a non-pending task was assigned";
         cap = cap.max_with(hulk::assign::make_profile(*e.task, in.eta, 3).requirement);
         start[id.index()] = s.start[l];
         end[id.index()] = s.end[l];
@@ -70,7 +72,8 @@ TEST(AssignInvariants, RandomInstancesKeepEveryRelationAndBound) {
             hulk::capacity_vector members;
             for (auto m : x.members)
               if (usable(m))
-                for (std::size_t q = 0; q < 3; ++q) members[q] += in.agents[row(m)].caps.contains_index(q);
+                for (std::size_t q = 0; q < 3; ++q)
+                  members[q] += in.agents[row(m)].caps.contains_index(q);
             held = held.max_with(members);
           }
       }
@@ -92,7 +95,8 @@ TEST(AssignInvariants, RandomInstancesKeepEveryRelationAndBound) {
       }
       if (e.together_group >= 0)
         for (std::size_t j = 0; j < in.entries.size(); ++j)
-          if (j != i && in.entries[j].together_group == e.together_group && in.entries[j].state == task_state::pending) {
+          if (j != i && in.entries[j].together_group == e.together_group &&
+              in.entries[j].state == task_state::pending) {
             ASSERT_GE(sub[j], 0) << "rep " << rep << ": together partner missing";
             EXPECT_NE(sub[j], sub[i]);
             EXPECT_NEAR(start[j], start[i], 1e-9);
@@ -111,7 +115,8 @@ TEST(AssignInvariants, RandomInstancesKeepEveryRelationAndBound) {
         EXPECT_TRUE(usable(m.agent)) << "rep " << rep << ": an unavailable agent was recruited";
         EXPECT_EQ(seen[r]++, 0) << "rep " << rep << ": agent in two subteams";
         for (std::size_t q = 0; q < 3; ++q) cover[q] += in.agents[r].caps.contains_index(q);
-        const auto it = std::find_if(res.plans.begin(), res.plans.end(), [&](const auto& p) { return p.agent == m.agent; });
+        const auto it = std::find_if(res.plans.begin(), res.plans.end(),
+                                     [&](const auto& p) { return p.agent == m.agent; });
         ASSERT_NE(it, res.plans.end());
         EXPECT_EQ(it->subteam, s.schedule.id);
         EXPECT_EQ(it->tasks, s.schedule.tasks);
@@ -122,7 +127,8 @@ TEST(AssignInvariants, RandomInstancesKeepEveryRelationAndBound) {
           if (x.id == s.schedule.id)
             for (auto m : x.members) {
               if (usable(m)) {
-                EXPECT_TRUE(std::any_of(s.members.begin(), s.members.end(), [&](const auto& y) { return y.agent == m; }));
+                EXPECT_TRUE(std::any_of(s.members.begin(), s.members.end(),
+                                        [&](const auto& y) { return y.agent == m; }));
               }
             }
     }
@@ -144,8 +150,10 @@ TEST(AssignInvariants, TaskGraphAdapterFeedsTheSearch) {
     payload[i].area.center = Eigen::Vector2d(3.0 + 5.0 * i, 4.0);
     payload[i].subtasks.push_back({1, action_id{1u}, payload[i].area.center});
   }
-  const auto ids1 = g.add_mission(hulk::mission_id{0u}, m1, [&](std::size_t i) { return payload[i]; });
-  const auto ids2 = g.add_mission(hulk::mission_id{1u}, m2, [&](std::size_t i) { return payload[2 + i]; });
+  const auto ids1 =
+      g.add_mission(hulk::mission_id{0u}, m1, [&](std::size_t i) { return payload[i]; });
+  const auto ids2 =
+      g.add_mission(hulk::mission_id{1u}, m2, [&](std::size_t i) { return payload[2 + i]; });
   g.mark_executing(ids1[0]);
   const auto entries = hulk::assign::entries_from_graph(g, [](hulk::task_id) { return 7.0; });
   ASSERT_EQ(entries.size(), 4u);

@@ -23,7 +23,9 @@ TEST(AssignArchetypes, PlanRunsOnArchetypes) {
     entries[i].task = &tasks[i];
   }
   entries[2].before = {hulk::task_id{0u}};
-  hulk::assign::assignment_problem<task, agent, hulk::archetypes::duration_function, hulk::archetypes::navigation> p;
+  hulk::assign::assignment_problem<task, agent, hulk::archetypes::duration_function,
+                                   hulk::archetypes::navigation>
+      p;
   p.num_actions = 1;
   p.tasks = entries;
   p.agents = agents;

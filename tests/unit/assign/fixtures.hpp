@@ -47,9 +47,12 @@ struct instance {
 /// C {delivery, grasping} (SCENARIO.md).
 inline capability_set type_caps(int type) {
   switch (type) {
-    case 0: return capability_set{action_id{0u}, action_id{1u}};
-    case 1: return capability_set{action_id{0u}, action_id{2u}};
-    default: return capability_set{action_id{1u}, action_id{2u}};
+    case 0:
+      return capability_set{action_id{0u}, action_id{1u}};
+    case 1:
+      return capability_set{action_id{0u}, action_id{2u}};
+    default:
+      return capability_set{action_id{1u}, action_id{2u}};
   }
 }
 
@@ -122,7 +125,8 @@ inline instance random_instance(std::mt19937& rng, int num_tasks, int num_agents
       if (a == b) continue;
       auto& ea = in.entries[static_cast<std::size_t>(a)];
       auto& eb = in.entries[static_cast<std::size_t>(b)];
-      if (ea.state != hulk::assign::task_state::pending || eb.state != hulk::assign::task_state::pending)
+      if (ea.state != hulk::assign::task_state::pending ||
+          eb.state != hulk::assign::task_state::pending)
         continue;
       // x depends on y, directly or through other tasks.
       auto related = [&](const entry& x, const entry& y) {

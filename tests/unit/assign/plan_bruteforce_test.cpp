@@ -47,10 +47,10 @@ struct brute_force {
   formation_semantics sem;
   Nav nav;
   // The usable fleet.
-  std::vector<std::size_t> rows;         // indices into in.agents
-  std::vector<double> free_at;           // per row
+  std::vector<std::size_t> rows;          // indices into in.agents
+  std::vector<double> free_at;            // per row
   std::vector<Eigen::Vector2d> free_pos;  // per row
-  std::vector<int> team_of;              // per row: existing subteam or -1
+  std::vector<int> team_of;               // per row: existing subteam or -1
   const agent* slowest = nullptr;
   // Existing subteams with usable members.
   struct existing {
@@ -60,14 +60,15 @@ struct brute_force {
     Eigen::Vector2d prefix_center;
   };
   std::vector<existing> subteams;
-  std::vector<int> pending;                     // entry indices, not dead
+  std::vector<int> pending;                      // entry indices, not dead
   std::vector<hulk::assign::task_profile> prof;  // by entry
-  std::vector<capacity_vector> req;             // by entry
+  std::vector<capacity_vector> req;              // by entry
   double total_pending_work = 0;
   capacity_vector fleet;
   std::map<std::vector<int>, bool> memo;
 
-  brute_force(const instance& i, const hulk::assign::search_options& o, formation_semantics s, Nav n = {})
+  brute_force(const instance& i, const hulk::assign::search_options& o, formation_semantics s,
+              Nav n = {})
       : in(i), opt(o), sem(s), nav(n) {
     std::vector<int> member_of(in.agents.size(), -1);
     std::vector<double> release(in.agents.size(), 0);
@@ -84,7 +85,8 @@ struct brute_force {
     std::vector<int> row_of(in.agents.size(), -1);
     for (std::size_t a = 0; a < in.agents.size(); ++a) {
       const auto& ag = in.agents[a];
-      if (std::find(in.unavailable.begin(), in.unavailable.end(), ag.id) != in.unavailable.end()) continue;
+      if (std::find(in.unavailable.begin(), in.unavailable.end(), ag.id) != in.unavailable.end())
+        continue;
       if (!(ag.free_at < infinity)) continue;
       row_of[a] = static_cast<int>(rows.size());
       rows.push_back(a);
@@ -103,7 +105,8 @@ struct brute_force {
       for (std::size_t r = 0; r < rows.size(); ++r)
         if (team_of[r] == static_cast<int>(k)) {
           e.members.push_back(r);
-          for (std::size_t q = 0; q < in.num_actions; ++q) e.members_cap[q] += in.agents[rows[r]].caps.contains_index(q);
+          for (std::size_t q = 0; q < in.num_actions; ++q)
+            e.members_cap[q] += in.agents[rows[r]].caps.contains_index(q);
         }
       subteams.push_back(e);  // kept even when empty (never extended then)
     }
@@ -113,7 +116,8 @@ struct brute_force {
     for (std::size_t e = 0; e < in.entries.size(); ++e) {
       if (in.entries[e].state != task_state::pending) continue;
       for (const auto& s : in.entries[e].task->subtasks)
-        req[e][s.action.index()] = std::max<std::uint16_t>(req[e][s.action.index()], static_cast<std::uint16_t>(s.required));
+        req[e][s.action.index()] = std::max<std::uint16_t>(req[e][s.action.index()],
+                                                           static_cast<std::uint16_t>(s.required));
       // Alone in a new subteam of every usable agent that can get there?
       std::vector<std::size_t> all;
       for (std::size_t r = 0; r < rows.size(); ++r)
@@ -126,20 +130,23 @@ struct brute_force {
         const auto& en = in.entries[e];
         if (en.state != task_state::pending || dead[e]) continue;
         bool d = false;
-        for (auto q : en.before) d = d || (in.entries[q.index()].state == task_state::pending && dead[q.index()]);
+        for (auto q : en.before)
+          d = d || (in.entries[q.index()].state == task_state::pending && dead[q.index()]);
         for (std::size_t f = 0; f < in.entries.size(); ++f)
-          d = d || (en.together_group >= 0 && in.entries[f].state == task_state::pending && dead[f] &&
-                    in.entries[f].together_group == en.together_group);
+          d = d || (en.together_group >= 0 && in.entries[f].state == task_state::pending &&
+                    dead[f] && in.entries[f].together_group == en.together_group);
         if (d) dead[e] = changed = true;
       }
     }
     capacity_vector largest;
     for (std::size_t e = 0; e < in.entries.size(); ++e)
-      if (in.entries[e].state == task_state::pending && !dead[e]) largest = largest.max_with(req[e]);
+      if (in.entries[e].state == task_state::pending && !dead[e])
+        largest = largest.max_with(req[e]);
     for (const auto& s : subteams) largest = largest.max_with(s.members_cap);
     for (std::size_t e = 0; e < in.entries.size(); ++e) {
       if (in.entries[e].state != task_state::pending) continue;
-      prof[e] = hulk::assign::make_profile(*in.entries[e].task, in.eta, in.num_actions, {}, largest, sem);
+      prof[e] =
+          hulk::assign::make_profile(*in.entries[e].task, in.eta, in.num_actions, {}, largest, sem);
       total_pending_work += prof[e].total_work;
       if (!dead[e]) pending.push_back(static_cast<int>(e));
     }
@@ -149,8 +156,10 @@ struct brute_force {
     const auto& ag = in.agents[rows[r]];
     const Eigen::Vector2d to = in.entries[static_cast<std::size_t>(e)].task->area.center;
     double d;
-    if constexpr (std::is_same_v<Nav, hulk::straight_line_navigation>) d = (to - free_pos[r]).norm() / ag.speed;
-    else d = nav.travel_time(ag, free_pos[r], to);
+    if constexpr (std::is_same_v<Nav, hulk::straight_line_navigation>)
+      d = (to - free_pos[r]).norm() / ag.speed;
+    else
+      d = nav.travel_time(ag, free_pos[r], to);
     return std::max(in.now, free_at[r]) + d;
   }
 
@@ -167,7 +176,8 @@ struct brute_force {
     if (sem == formation_semantics::covering) {
       capacity_vector c;
       for (std::size_t r : members)
-        for (std::size_t q = 0; q < in.num_actions; ++q) c[q] += in.agents[rows[r]].caps.contains_index(q);
+        for (std::size_t q = 0; q < in.num_actions; ++q)
+          c[q] += in.agents[rows[r]].caps.contains_index(q);
       return need.fits_in(c);
     }
     // Roles: try every role for every member.
@@ -175,7 +185,8 @@ struct brute_force {
     for (;;) {
       capacity_vector c;
       for (std::size_t m = 0; m < members.size(); ++m)
-        if (role[m] > 0 && in.agents[rows[members[m]]].caps.contains_index(role[m] - 1)) ++c[role[m] - 1];
+        if (role[m] > 0 && in.agents[rows[members[m]]].caps.contains_index(role[m] - 1))
+          ++c[role[m] - 1];
       if (need.fits_in(c)) return true;
       std::size_t p = 0;
       while (p < members.size() && ++role[p] > in.num_actions) role[p++] = 0;
@@ -247,7 +258,8 @@ struct brute_force {
       if (m[q] == 0) continue;
       std::vector<double> arr;
       for (std::size_t r = 0; r < rows.size(); ++r)
-        if (in.agents[rows[r]].caps.contains_index(q) && arrival(r, e) < infinity) arr.push_back(arrival(r, e));
+        if (in.agents[rows[r]].caps.contains_index(q) && arrival(r, e) < infinity)
+          arr.push_back(arrival(r, e));
       if (arr.size() < m[q]) return infinity;
       std::sort(arr.begin(), arr.end());
       g = std::max(g, arr[m[q] - 1]);
@@ -256,14 +268,16 @@ struct brute_force {
   }
 
   // Evaluates one arrangement (sequences, and for each the existing subteam or -1).
-  std::optional<double> evaluate(const std::vector<std::vector<int>>& seqs, const std::vector<int>& owner) {
+  std::optional<double> evaluate(const std::vector<std::vector<int>>& seqs,
+                                 const std::vector<int>& owner) {
     const std::size_t ne = in.entries.size();
     std::vector<int> sub_of(ne, -1);
     capacity_vector used;
     std::vector<sub> subs;
     std::vector<capacity_vector> cap(seqs.size());
     for (std::size_t k = 0; k < seqs.size(); ++k) {
-      if (opt.max_tasks_per_subteam > 0 && seqs[k].size() > opt.max_tasks_per_subteam) return std::nullopt;
+      if (opt.max_tasks_per_subteam > 0 && seqs[k].size() > opt.max_tasks_per_subteam)
+        return std::nullopt;
       capacity_vector need;
       for (int e : seqs[k]) {
         sub_of[static_cast<std::size_t>(e)] = static_cast<int>(k);
@@ -285,7 +299,8 @@ struct brute_force {
       for (int e : seqs[k]) {
         const auto& en = in.entries[static_cast<std::size_t>(e)];
         for (auto q : en.before)
-          if (in.entries[q.index()].state == task_state::pending && sub_of[q.index()] < 0) return std::nullopt;
+          if (in.entries[q.index()].state == task_state::pending && sub_of[q.index()] < 0)
+            return std::nullopt;
         if (en.together_group >= 0)
           for (std::size_t f = 0; f < ne; ++f)
             if (static_cast<int>(f) != e && in.entries[f].state == task_state::pending &&
@@ -316,14 +331,18 @@ struct brute_force {
             }
           } else {
             const int p = seqs[k][l - 1];
-            s = std::max(s, end[static_cast<std::size_t>(p)] + move(in.entries[static_cast<std::size_t>(p)].task->area.center,
-                                                                    en.task->area.center));
+            s = std::max(s, end[static_cast<std::size_t>(p)] +
+                                move(in.entries[static_cast<std::size_t>(p)].task->area.center,
+                                     en.task->area.center));
           }
           if (en.together_group >= 0)
             for (std::size_t f = 0; f < ne; ++f)
-              if (sub_of[f] >= 0 && in.entries[f].together_group == en.together_group) s = std::max(s, start[f]);
-          const double d = hulk::assign::estimate_duration(prof[static_cast<std::size_t>(e)], cap[k]);
-          if (s != start[static_cast<std::size_t>(e)] || s + d != end[static_cast<std::size_t>(e)]) settled = false;
+              if (sub_of[f] >= 0 && in.entries[f].together_group == en.together_group)
+                s = std::max(s, start[f]);
+          const double d =
+              hulk::assign::estimate_duration(prof[static_cast<std::size_t>(e)], cap[k]);
+          if (s != start[static_cast<std::size_t>(e)] || s + d != end[static_cast<std::size_t>(e)])
+            settled = false;
           start[static_cast<std::size_t>(e)] = s;
           end[static_cast<std::size_t>(e)] = s + d;
         }
@@ -335,7 +354,8 @@ struct brute_force {
         makespan = std::max(makespan, end[static_cast<std::size_t>(e)]);
         work += prof[static_cast<std::size_t>(e)].total_work;
       }
-    const double xi = makespan + std::max(0.0, total_pending_work - work) / std::max<double>(1.0, double(rows.size()));
+    const double xi = makespan + std::max(0.0, total_pending_work - work) /
+                                     std::max<double>(1.0, double(rows.size()));
     if (!std::isfinite(xi)) return std::nullopt;
     if (!formable(subs)) return std::nullopt;
     return xi;
@@ -475,16 +495,21 @@ void compare(unsigned seed, int count, const variant& v) {
     for (const auto& s : pl.subteams) {
       capacity_vector have;
       for (const auto& m : s.members) {
-        const auto it = std::find_if(in.agents.begin(), in.agents.end(), [&](const agent& a) { return a.id == m.agent; });
+        const auto it = std::find_if(in.agents.begin(), in.agents.end(),
+                                     [&](const agent& a) { return a.id == m.agent; });
         ASSERT_NE(it, in.agents.end());
-        EXPECT_EQ(seen[static_cast<std::size_t>(it - in.agents.begin())]++, 0) << "agent in two subteams";
-        EXPECT_EQ(std::find(in.unavailable.begin(), in.unavailable.end(), m.agent), in.unavailable.end())
+        EXPECT_EQ(seen[static_cast<std::size_t>(it - in.agents.begin())]++, 0)
+            << "agent in two subteams";
+        EXPECT_EQ(std::find(in.unavailable.begin(), in.unavailable.end(), m.agent),
+                  in.unavailable.end())
             << "an unavailable agent was recruited";
         EXPECT_LT(m.start, infinity);
         if (v.sem == formation_semantics::covering || m.redundant == false)
           for (std::size_t q = 0; q < in.num_actions; ++q) {
-            if (v.sem == formation_semantics::covering) have[q] += it->caps.contains_index(q);
-            else if (m.role == q && !m.redundant) have[q] += 1;
+            if (v.sem == formation_semantics::covering)
+              have[q] += it->caps.contains_index(q);
+            else if (m.role == q && !m.redundant)
+              have[q] += 1;
           }
       }
       EXPECT_TRUE(s.schedule.capacity.fits_in(have)) << "instance " << k << ": lower bounds unmet";
@@ -492,9 +517,12 @@ void compare(unsigned seed, int count, const variant& v) {
         for (const auto& x : in.subteams)
           if (x.id == s.schedule.id)
             for (auto id : x.members)
-              if (std::find(in.unavailable.begin(), in.unavailable.end(), id) == in.unavailable.end()) {
-                const bool kept = std::any_of(s.members.begin(), s.members.end(), [&](const auto& m) { return m.agent == id; });
-                const auto& ag = *std::find_if(in.agents.begin(), in.agents.end(), [&](const agent& a) { return a.id == id; });
+              if (std::find(in.unavailable.begin(), in.unavailable.end(), id) ==
+                  in.unavailable.end()) {
+                const bool kept = std::any_of(s.members.begin(), s.members.end(),
+                                              [&](const auto& m) { return m.agent == id; });
+                const auto& ag = *std::find_if(in.agents.begin(), in.agents.end(),
+                                               [&](const agent& a) { return a.id == id; });
                 if (ag.free_at < infinity) {
                   EXPECT_TRUE(kept) << "instance " << k << ": a member left its subteam";
                 }
@@ -513,22 +541,33 @@ void compare(unsigned seed, int count, const variant& v) {
 using straight = hulk::straight_line_navigation;
 
 TEST(AssignBruteForce, Chains) { compare<straight>(1, 200, {.horizon = 3}); }
-TEST(AssignBruteForce, TogetherGroups) { compare<straight>(2, 200, {.together = true, .horizon = 4}); }
-TEST(AssignBruteForce, ExecutingTasks) { compare<straight>(3, 200, {.together = true, .executing = true, .horizon = 4}); }
+TEST(AssignBruteForce, TogetherGroups) {
+  compare<straight>(2, 200, {.together = true, .horizon = 4});
+}
+TEST(AssignBruteForce, ExecutingTasks) {
+  compare<straight>(3, 200, {.together = true, .executing = true, .horizon = 4});
+}
 TEST(AssignBruteForce, ExistingSubteams) {
   compare<straight>(5, 200, {.together = true, .executing = true, .existing = true, .horizon = 3});
 }
 TEST(AssignBruteForce, UnavailableAndNeverAvailableAgentsAndALaterClock) {
-  compare<straight>(6, 200, {.executing = true, .existing = true, .unavailable = true, .late = true, .horizon = 3});
+  compare<straight>(
+      6, 200,
+      {.executing = true, .existing = true, .unavailable = true, .late = true, .horizon = 3});
 }
 TEST(AssignBruteForce, UnreachableRegions) {
-  compare<walled_navigation>(7, 150, {.executing = true, .existing = true, .unavailable = true, .horizon = 3});
+  compare<walled_navigation>(
+      7, 150, {.executing = true, .existing = true, .unavailable = true, .horizon = 3});
 }
 TEST(AssignBruteForce, GreedyVariant) {
-  compare<straight>(4, 100, {.together = true, .executing = true, .existing = true, .horizon = 4, .per_subteam = 1});
+  compare<straight>(
+      4, 100,
+      {.together = true, .executing = true, .existing = true, .horizon = 4, .per_subteam = 1});
 }
 TEST(AssignBruteForce, RoleSemantics) {
-  compare<straight>(8, 100, {.executing = true, .existing = true, .horizon = 3, .sem = formation_semantics::roles});
+  compare<straight>(
+      8, 100,
+      {.executing = true, .existing = true, .horizon = 3, .sem = formation_semantics::roles});
 }
 
 }  // namespace

@@ -51,7 +51,8 @@ TEST(AssignRegression, CoveringFormationInPlan) {
   t.subtasks = {{2, action_id{0u}, t.area.center}, {2, action_id{1u}, t.area.center}};
   instance in = with_tasks({t});
   for (unsigned i = 0; i < 2; ++i)
-    in.agents.push_back(make_agent(i, capability_set{action_id{0u}, action_id{1u}}, Eigen::Vector2d(0, 0)));
+    in.agents.push_back(
+        make_agent(i, capability_set{action_id{0u}, action_id{1u}}, Eigen::Vector2d(0, 0)));
   const auto p = hulk::assign::plan(in.view(), {.search = {.horizon = 1}});
   ASSERT_EQ(p.status, hulk::status::optimal) << p.message;
   ASSERT_EQ(p.subteams.size(), 1u);
@@ -74,16 +75,20 @@ TEST(AssignRegression, DurationEstimateFollowsTheCoveringReading) {
   m[2] = 3;
   const double tau = 0.905 * 3.0 / 1.5;
   const double work = 3 * (3.0 + tau) + 3 * (4.0 + tau);  // agent-seconds
-  const auto cover = hulk::assign::make_profile(t, eta, 3, {}, m, hulk::team::formation_semantics::covering);
+  const auto cover =
+      hulk::assign::make_profile(t, eta, 3, {}, m, hulk::team::formation_semantics::covering);
   EXPECT_NEAR(hulk::assign::estimate_duration(cover, m), work / 3.0, 1e-12);
   // Roles: six agents, delivery and grasping side by side: the grasping half decides.
-  const auto roles = hulk::assign::make_profile(t, eta, 3, {}, m, hulk::team::formation_semantics::roles);
+  const auto roles =
+      hulk::assign::make_profile(t, eta, 3, {}, m, hulk::team::formation_semantics::roles);
   EXPECT_NEAR(hulk::assign::estimate_duration(roles, m), 3 * (4.0 + tau) / 3.0, 1e-12);
 }
 
 instance three_single_tasks() {
-  instance in = with_tasks({one_subtask_task({3, 0}, 0), one_subtask_task({6, 0}, 0), one_subtask_task({9, 0}, 0)});
-  for (unsigned i = 0; i < 3; ++i) in.agents.push_back(make_agent(i, capability_set{action_id{0u}}, Eigen::Vector2d(0, 0)));
+  instance in = with_tasks(
+      {one_subtask_task({3, 0}, 0), one_subtask_task({6, 0}, 0), one_subtask_task({9, 0}, 0)});
+  for (unsigned i = 0; i < 3; ++i)
+    in.agents.push_back(make_agent(i, capability_set{action_id{0u}}, Eigen::Vector2d(0, 0)));
   in.num_actions = 1;
   return in;
 }
@@ -162,8 +167,10 @@ TEST(AssignRegression, SearchAndFormationReadTheSameClock) {
 // to do everything, three tasks of different actions): the seven leaves with two or three
 // subteams are all better and all unformable; plan() must still find the formable one.
 TEST(AssignRegression, PlanFindsAFormableAssignmentBehindManyUnformableOnes) {
-  instance in = with_tasks({one_subtask_task({3, 0}, 0), one_subtask_task({0, 3}, 1), one_subtask_task({3, 3}, 2)});
-  in.agents.push_back(make_agent(0, capability_set{action_id{0u}, action_id{1u}, action_id{2u}}, Eigen::Vector2d(0, 0)));
+  instance in = with_tasks(
+      {one_subtask_task({3, 0}, 0), one_subtask_task({0, 3}, 1), one_subtask_task({3, 3}, 2)});
+  in.agents.push_back(make_agent(0, capability_set{action_id{0u}, action_id{1u}, action_id{2u}},
+                                 Eigen::Vector2d(0, 0)));
   const auto p = hulk::assign::plan(in.view(), {.search = {.horizon = 3}});
   ASSERT_EQ(p.status, hulk::status::optimal) << p.message;
   ASSERT_EQ(p.subteams.size(), 1u);
@@ -216,9 +223,12 @@ TEST(AssignRegression, GraphEntriesNeedARealExpectedEnd) {
   hulk::task::mission_poset m;
   m.names = {"a", "b"};
   m.before = {{0, 1}};
-  g.add_mission(hulk::mission_id{0u}, m, [](std::size_t i) { return one_subtask_task({double(i), 0}, 0); });
+  g.add_mission(hulk::mission_id{0u}, m, [](std::size_t i) {
+    return one_subtask_task({double(i), 0}, 0);
+  });
   g.mark_executing(task_id{0u});
-  EXPECT_THROW((void)hulk::assign::entries_from_graph(g, [](task_id) { return infinity; }), hulk::invalid_argument);
+  EXPECT_THROW((void)hulk::assign::entries_from_graph(g, [](task_id) { return infinity; }),
+               hulk::invalid_argument);
   const auto e = hulk::assign::entries_from_graph(g, [](task_id) { return 12.0; });
   ASSERT_EQ(e.size(), 2u);
   EXPECT_EQ(e[0].expected_end, 12.0);

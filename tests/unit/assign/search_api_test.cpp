@@ -38,7 +38,8 @@ TEST(AssignApi, TasksBeyondTheFleetAreReportedWithTheirDependents) {
   for (auto& e : in.entries) e.before.clear();
   in.entries[1].before = {hulk::task_id{0u}};
   // Task 0 needs more grasping agents than the fleet has.
-  in.tasks[0].subtasks.push_back({static_cast<std::size_t>(in.agents.size() + 1), action_id{2u}, in.tasks[0].area.center});
+  in.tasks[0].subtasks.push_back(
+      {static_cast<std::size_t>(in.agents.size() + 1), action_id{2u}, in.tasks[0].area.center});
   const auto r = assign_tasks(in.view());
   ASSERT_EQ(r.unassignable.size(), 2u);
   EXPECT_EQ(r.unassignable[0], hulk::task_id{0u});
@@ -75,9 +76,11 @@ TEST(AssignApi, MalformedInputThrows) {
   in.entries[0].expected_end = 3.0;
   in.subteams = {{team_id{1u}, {agent_id{0u}}, hulk::task_id{1u}}};  // task 1 is not executing
   EXPECT_THROW((void)assign_tasks(in.view()), hulk::invalid_argument);
-  in.subteams = {{team_id{1u}, {agent_id{0u}}, hulk::task_id{0u}}, {team_id{2u}, {agent_id{0u}}, hulk::task_id{0u}}};
+  in.subteams = {{team_id{1u}, {agent_id{0u}}, hulk::task_id{0u}},
+                 {team_id{2u}, {agent_id{0u}}, hulk::task_id{0u}}};
   EXPECT_THROW((void)assign_tasks(in.view()), hulk::invalid_argument);  // same task, same member
-  in.subteams = {{team_id{200u}, {agent_id{0u}}, hulk::task_id{0u}}};  // id not below first_new_team
+  in.subteams = {
+      {team_id{200u}, {agent_id{0u}}, hulk::task_id{0u}}};  // id not below first_new_team
   EXPECT_THROW((void)assign_tasks(in.view()), hulk::invalid_argument);
   in.subteams = {{team_id{1u}, {agent_id{0u}}, hulk::task_id{0u}}};
   EXPECT_NO_THROW((void)assign_tasks(in.view()));

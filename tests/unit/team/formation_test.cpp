@@ -32,19 +32,26 @@ constexpr std::size_t num_actions = 3;
 // agents so that every covering pattern occurs.
 capability_set random_caps(std::mt19937& rng) {
   switch (std::uniform_int_distribution<int>(0, 5)(rng)) {
-    case 0: return capability_set{action_id{0u}, action_id{1u}};
-    case 1: return capability_set{action_id{0u}, action_id{2u}};
-    case 2: return capability_set{action_id{1u}, action_id{2u}};
-    case 3: return capability_set{action_id{1u}, action_id{2u}};
-    case 4: return capability_set{action_id{std::uniform_int_distribution<unsigned>(0, 2)(rng)}};
-    default: return capability_set{action_id{0u}, action_id{1u}, action_id{2u}};
+    case 0:
+      return capability_set{action_id{0u}, action_id{1u}};
+    case 1:
+      return capability_set{action_id{0u}, action_id{2u}};
+    case 2:
+      return capability_set{action_id{1u}, action_id{2u}};
+    case 3:
+      return capability_set{action_id{1u}, action_id{2u}};
+    case 4:
+      return capability_set{action_id{std::uniform_int_distribution<unsigned>(0, 2)(rng)}};
+    default:
+      return capability_set{action_id{0u}, action_id{1u}, action_id{2u}};
   }
 }
 
 // n agents, k requests needing 0..max_need per action; about 10 % of the pairs are
 // unreachable and one agent in eight is unavailable (infinite everywhere); start times are
 // drawn from a few values so that ties occur; sometimes an agent is pinned.
-formation_input random_input(std::mt19937& rng, int n, int k_count, int max_need, bool with_pinned) {
+formation_input random_input(std::mt19937& rng, int n, int k_count, int max_need,
+                             bool with_pinned) {
   formation_input in;
   in.num_actions = num_actions;
   std::uniform_real_distribution<double> unit(0, 1);
@@ -66,7 +73,8 @@ formation_input random_input(std::mt19937& rng, int n, int k_count, int max_need
   std::vector<char> used(static_cast<std::size_t>(n), 0);
   for (int k = 0; k < k_count; ++k) {
     subteam_request r;
-    for (std::size_t a = 0; a < num_actions; ++a) r.lower[a] = static_cast<std::uint16_t>(need(rng));
+    for (std::size_t a = 0; a < num_actions; ++a)
+      r.lower[a] = static_cast<std::uint16_t>(need(rng));
     if (r.lower.total() == 0) r.lower[static_cast<std::size_t>(k) % num_actions] = 1;
     if (with_pinned && unit(rng) < 0.5) {
       const int i = std::uniform_int_distribution<int>(0, n - 1)(rng);
@@ -93,7 +101,8 @@ struct optimum {
 
 // Enumerates every choice (none, or one subteam) for every agent that is not pinned.
 template <class Visit>
-void for_each_choice(std::size_t n, std::size_t k_count, const std::vector<int>& pinned_to, Visit&& visit) {
+void for_each_choice(std::size_t n, std::size_t k_count, const std::vector<int>& pinned_to,
+                     Visit&& visit) {
   std::vector<int> choice(n, -1);
   for (std::size_t i = 0; i < n; ++i) choice[i] = pinned_to[i];
   for (;;) {
@@ -138,7 +147,8 @@ std::optional<optimum> brute_covering(const formation_input& in) {
     for (std::size_t k = 0; k < kc; ++k)
       for (std::size_t a = 0; a < num_actions; ++a)
         if (count[k][a] < in.requests[k].lower[a]) return;
-    if (!best || latest < best->latest - 1e-12 || (std::abs(latest - best->latest) <= 1e-12 && total < best->total - 1e-12))
+    if (!best || latest < best->latest - 1e-12 ||
+        (std::abs(latest - best->latest) <= 1e-12 && total < best->total - 1e-12))
       best = optimum{latest, total};
   });
   return best;
@@ -147,8 +157,8 @@ std::optional<optimum> brute_covering(const formation_input& in) {
 // Covering redundancy given the formation's non-redundant members: the most extra members
 // arriving by T*, each capable of a needed action, keeping every needed action's count
 // within max(u, the count before); then their least total start.
-std::pair<int, double> brute_redundancy(const formation_input& in, const hulk::team::formation_result& f,
-                                        double rho) {
+std::pair<int, double> brute_redundancy(const formation_input& in,
+                                        const hulk::team::formation_result& f, double rho) {
   const std::size_t n = in.caps.size(), kc = in.requests.size();
   std::vector<int> fixed(n, -1);
   std::vector<std::array<int, num_actions>> base(kc, {0, 0, 0});
@@ -156,7 +166,8 @@ std::pair<int, double> brute_redundancy(const formation_input& in, const hulk::t
     for (const auto& m : f.subteams[k])
       if (!m.redundant) {
         fixed[m.index] = static_cast<int>(k);
-        for (std::size_t a = 0; a < num_actions; ++a) base[k][a] += in.caps[m.index].contains_index(a);
+        for (std::size_t a = 0; a < num_actions; ++a)
+          base[k][a] += in.caps[m.index].contains_index(a);
       }
   int most = 0;
   double least = 0;
@@ -181,7 +192,9 @@ std::pair<int, double> brute_redundancy(const formation_input& in, const hulk::t
     }
     for (std::size_t k = 0; k < kc; ++k)
       for (std::size_t a = 0; a < num_actions; ++a)
-        if (in.requests[k].lower[a] > 0 && count[k][a] > std::max(upper_of(in, k, a, rho), base[k][a])) return;
+        if (in.requests[k].lower[a] > 0 &&
+            count[k][a] > std::max(upper_of(in, k, a, rho), base[k][a]))
+          return;
     if (extra > most || (extra == most && total < least - 1e-12)) {
       most = extra;
       least = total;
@@ -252,7 +265,8 @@ void check_structure(const formation_input& in, const hulk::team::formation_resu
       EXPECT_EQ(m.agent, in.ids[m.index]);
       EXPECT_EQ(seen[m.index]++, 0) << "agent " << m.agent << " in two subteams";
       EXPECT_EQ(f.subteam_of[m.index], static_cast<int>(k));
-      EXPECT_EQ(m.start, in.start(static_cast<Eigen::Index>(m.index), static_cast<Eigen::Index>(k)));
+      EXPECT_EQ(m.start,
+                in.start(static_cast<Eigen::Index>(m.index), static_cast<Eigen::Index>(k)));
       EXPECT_LT(m.start, infinity) << "an agent that cannot get there was counted";
       EXPECT_EQ(m.pinned, pinned_to[m.index] == static_cast<int>(k));
       if (m.redundant) {
@@ -267,10 +281,12 @@ void check_structure(const formation_input& in, const hulk::team::formation_resu
         ++roles[m.role];
       }
     }
-    for (std::size_t i : in.requests[k].pinned) EXPECT_EQ(f.subteam_of[i], static_cast<int>(k)) << "pinned member lost";
+    for (std::size_t i : in.requests[k].pinned)
+      EXPECT_EQ(f.subteam_of[i], static_cast<int>(k)) << "pinned member lost";
     for (std::size_t a = 0; a < num_actions; ++a) {
       const int l = in.requests[k].lower[a];
-      if (sem == formation_semantics::covering) EXPECT_GE(cover[a], l);
+      if (sem == formation_semantics::covering)
+        EXPECT_GE(cover[a], l);
       else {
         EXPECT_GE(roles[a], l);
         EXPECT_LE(roles[a], std::max(l, upper_of(in, k, a, rho)));
@@ -365,8 +381,8 @@ TEST(CoveringFormation, MultiCapableAgentsCountForEveryActionTheyCanPerform) {
   r.lower[1] = 3;
   r.lower[2] = 3;
   const std::vector<Eigen::Vector2d> where{Eigen::Vector2d(3, 0)};
-  const auto in = hulk::team::make_formation_input(std::span<const agent>(fleet), {r},
-                                                   std::span<const Eigen::Vector2d>(where), num_actions);
+  const auto in = hulk::team::make_formation_input(
+      std::span<const agent>(fleet), {r}, std::span<const Eigen::Vector2d>(where), num_actions);
   const auto covering = form_subteams(in);
   ASSERT_EQ(covering.status, hulk::status::optimal);
   EXPECT_EQ(covering.subteams[0].size(), 3u);
@@ -412,8 +428,8 @@ TEST(CoveringFormation, StartTimesUseTheClock) {
   subteam_request r;
   r.lower[0] = 1;
   const std::vector<Eigen::Vector2d> where{Eigen::Vector2d(3, 0)};
-  const auto in = hulk::team::make_formation_input(std::span<const agent>(fleet), {r},
-                                                   std::span<const Eigen::Vector2d>(where), 1, 100.0);
+  const auto in = hulk::team::make_formation_input(
+      std::span<const agent>(fleet), {r}, std::span<const Eigen::Vector2d>(where), 1, 100.0);
   const auto f = form_subteams(in);
   ASSERT_EQ(f.status, hulk::status::optimal);
   EXPECT_DOUBLE_EQ(f.latest_start, 102.0);
@@ -436,9 +452,9 @@ TEST(CoveringFormation, UnavailableAgentsAreNeverRecruited) {
   rs[1].lower[1] = 2;
   rs[1].lower[2] = 1;
   const std::vector<Eigen::Vector2d> where{Eigen::Vector2d(5, 5), Eigen::Vector2d(20, 20)};
-  const auto in = hulk::team::make_formation_input(std::span<const agent>(fleet), rs,
-                                                   std::span<const Eigen::Vector2d>(where), num_actions, 0.0,
-                                                   hulk::straight_line_navigation{}, std::span<const agent_id>(out));
+  const auto in = hulk::team::make_formation_input(
+      std::span<const agent>(fleet), rs, std::span<const Eigen::Vector2d>(where), num_actions, 0.0,
+      hulk::straight_line_navigation{}, std::span<const agent_id>(out));
   const auto f = form_subteams(in);
   ASSERT_EQ(f.status, hulk::status::optimal);
   for (const auto& s : f.subteams)
@@ -512,9 +528,11 @@ optimum milp_roles(const formation_input& in, bool& feasible) {
       for (std::size_t k = 0; k < kc; ++k)
         for (std::size_t a = 0; a < num_actions; ++a) {
           const double t = in.start(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k));
-          if (!in.caps[i].contains_index(a) || in.requests[k].lower[a] == 0 || !(t < infinity)) continue;
+          if (!in.caps[i].contains_index(a) || in.requests[k].lower[a] == 0 || !(t < infinity))
+            continue;
           const bool allowed = !tmax || t <= *tmax + 1e-9;
-          const auto v = b.add_variable({.upper = allowed ? 1.0 : 0.0, .cost = tmax ? t : 0.0, .integer = true});
+          const auto v = b.add_variable(
+              {.upper = allowed ? 1.0 : 0.0, .cost = tmax ? t : 0.0, .integer = true});
           agent_rows[i].push_back({v, 1});
           slot_rows[k * num_actions + a].push_back({v, 1});
           if (!tmax) b.add_row(-infinity, {{v, t}, {T, -1}}, 0);

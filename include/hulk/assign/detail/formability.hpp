@@ -32,8 +32,8 @@ namespace hulk::assign::detail {
 
 /// One subteam of a node, as formability sees it.
 struct demand {
-  int existing = -1;  ///< Existing subteam index, or -1 for a new subteam
-  int first = -1;     ///< Its first new task (search index)
+  int existing = -1;      ///< Existing subteam index, or -1 for a new subteam
+  int first = -1;         ///< Its first new task (search index)
   capacity_vector req{};  ///< The largest requirement over its new tasks (eq. 6)
   friend bool operator<(const demand& a, const demand& b) {
     for (std::size_t q = 0; q < max_capacity_actions; ++q)
@@ -60,14 +60,16 @@ class formability_oracle {
         if (p.arrival(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) < infinity)
           key[2 + t / 64] |= std::uint64_t{1} << (t % 64);
       auto [it, fresh] = index.emplace(key, classes_.size());
-      if (fresh) classes_.push_back({key[0], p.agents[r].existing, {key.begin() + 2, key.end()}, {}});
+      if (fresh)
+        classes_.push_back({key[0], p.agents[r].existing, {key.begin() + 2, key.end()}, {}});
       classes_[it->second].rows.push_back(r);
     }
     members_reach_.assign(p.subteams.size(), std::vector<char>(nt, 1));
     for (std::size_t k = 0; k < p.subteams.size(); ++k)
       for (std::size_t r : p.subteams[k].members)
         for (std::size_t t = 0; t < nt; ++t)
-          if (!(p.arrival(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) < infinity)) members_reach_[k][t] = 0;
+          if (!(p.arrival(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) < infinity))
+            members_reach_[k][t] = 0;
   }
 
   /// True when the subteams `d` can be formed at once. `d` is reordered.
@@ -100,7 +102,9 @@ class formability_oracle {
   };
 
   [[nodiscard]] static bool reaches(const agent_class& c, int task) {
-    return ((c.reach[static_cast<std::size_t>(task) / 64] >> (static_cast<std::size_t>(task) % 64)) & 1u) != 0;
+    return ((c.reach[static_cast<std::size_t>(task) / 64] >>
+             (static_cast<std::size_t>(task) % 64)) &
+            1u) != 0;
   }
 
   bool decide(const std::vector<demand>& d) {
@@ -112,12 +116,15 @@ class formability_oracle {
       need_[k] = d[k].req;
       if (d[k].existing < 0) continue;
       const auto e = static_cast<std::size_t>(d[k].existing);
-      if (!members_reach_[e][static_cast<std::size_t>(d[k].first)]) return false;  // a member cannot follow
+      if (!members_reach_[e][static_cast<std::size_t>(d[k].first)])
+        return false;  // a member cannot follow
       extended_as[e] = static_cast<int>(k);
       if (covering) {  // the members already count for it
         const auto& have = p_.subteams[e].members_cap;
         for (std::size_t a = 0; a < na; ++a)
-          need_[k][a] = need_[k][a] > have[a] ? static_cast<capacity_vector::value_type>(need_[k][a] - have[a]) : 0;
+          need_[k][a] = need_[k][a] > have[a]
+                            ? static_cast<capacity_vector::value_type>(need_[k][a] - have[a])
+                            : 0;
       }
     }
     // Classes for this node: under covering the members of extended subteams are counted

@@ -89,7 +89,8 @@ struct search_problem {
 /// Throws `graph_error` when the before-relation among pending tasks, with together groups
 /// contracted, has a cycle, or a group's members are ordered.
 template <class T>
-void check_relations(std::span<const task_entry<T>> entries, const std::function<int(task_id)>& find) {
+void check_relations(std::span<const task_entry<T>> entries,
+                     const std::function<int(task_id)>& find) {
   std::vector<int> node_of(entries.size(), -1);
   int nodes = 0;
   std::map<int, int> group_node;
@@ -118,7 +119,8 @@ void check_relations(std::span<const task_entry<T>> entries, const std::function
       const int a = node_of[static_cast<std::size_t>(j)], b = node_of[i];
       if (a == b)
         throw graph_error("assignment search: task " + std::to_string(entries[i].id.value()) +
-                          " must start together with task " + std::to_string(q.value()) + " but also after it");
+                          " must start together with task " + std::to_string(q.value()) +
+                          " but also after it");
       out[static_cast<std::size_t>(a)].push_back(b);
       ++indeg[static_cast<std::size_t>(b)];
     }
@@ -139,8 +141,9 @@ void check_relations(std::span<const task_entry<T>> entries, const std::function
     for (std::size_t i = 0; i < entries.size(); ++i)
       if (node_of[i] >= 0 && indeg[static_cast<std::size_t>(node_of[i])] > 0)
         names += (names.empty() ? "" : ", ") + std::to_string(entries[i].id.value());
-    throw graph_error("assignment search: the before-relations of pending tasks form a cycle (through tasks " + names +
-                      "), possibly through tasks that must start together");
+    throw graph_error(
+        "assignment search: the before-relations of pending tasks form a cycle (through tasks " +
+        names + "), possibly through tasks that must start together");
   }
 }
 
@@ -148,8 +151,8 @@ void check_relations(std::span<const task_entry<T>> entries, const std::function
 template <class P, class V>
 [[nodiscard]] P to_position(const V& v, Eigen::Index dim, const char* what) {
   if (v.size() != dim)
-    throw invalid_argument(std::string("assignment problem: ") + what + " has dimension " + std::to_string(v.size()) +
-                           ", the agents " + std::to_string(dim));
+    throw invalid_argument(std::string("assignment problem: ") + what + " has dimension " +
+                           std::to_string(v.size()) + ", the agents " + std::to_string(dim));
   P p = v;
   return p;
 }
@@ -157,12 +160,11 @@ template <class P, class V>
 /// The second half of `make_search_problem`: assignable tasks, eq. (9) arrivals, gathering
 /// tables, travel, and the static bounds.
 template <Task T, Agent A, DurationFunction F, class Nav, class P>
-[[nodiscard]] search_problem<P> finish_search_problem(const assignment_problem<T, A, F, Nav>& in,
-                                                      const search_options& opt, search_problem<P> p,
-                                                      std::span<const task_entry<T>> entries,
-                                                      const std::function<int(task_id)>& find,
-                                                      const std::vector<capacity_vector>& req, std::vector<char> dead,
-                                                      std::vector<int> search_of, Eigen::Index dim, const A* slowest) {
+[[nodiscard]] search_problem<P> finish_search_problem(
+    const assignment_problem<T, A, F, Nav>& in, const search_options& opt, search_problem<P> p,
+    std::span<const task_entry<T>> entries, const std::function<int(task_id)>& find,
+    const std::vector<capacity_vector>& req, std::vector<char> dead, std::vector<int> search_of,
+    Eigen::Index dim, const A* slowest) {
   const std::size_t na = in.num_actions, n_agents = p.agents.size();
   auto agent_of_row = [&](std::size_t r) -> const A& { return in.agents[p.agents[r].source]; };
   // eq. (9) once for every usable agent and pending task.
@@ -173,7 +175,8 @@ template <Task T, Agent A, DurationFunction F, class Nav, class P>
     center[i] = to_position<P>(task_traits<T>::center(*entries[i].task), dim, "a task region");
     arrive[i].resize(n_agents);
     for (std::size_t r = 0; r < n_agents; ++r)
-      arrive[i][r] = arrival_time(in.nav, agent_of_row(r), p.agents[r].free_at, p.agents[r].free_pos, center[i], in.now);
+      arrive[i][r] = arrival_time(in.nav, agent_of_row(r), p.agents[r].free_at,
+                                  p.agents[r].free_pos, center[i], in.now);
     // A task no single subteam of usable agents that can get there can serve is dead.
     capacity_vector reach;
     std::vector<capability_set> reachers;
@@ -206,7 +209,8 @@ template <Task T, Agent A, DurationFunction F, class Nav, class P>
       }
       if (dead[i] || entries[i].together_group < 0) continue;
       for (std::size_t j = 0; j < entries.size(); ++j)
-        if (entries[j].state == task_state::pending && dead[j] && entries[j].together_group == entries[i].together_group) {
+        if (entries[j].state == task_state::pending && dead[j] &&
+            entries[j].together_group == entries[i].together_group) {
           dead[i] = 1;
           changed = true;
           break;
@@ -214,7 +218,8 @@ template <Task T, Agent A, DurationFunction F, class Nav, class P>
     }
   }
   for (std::size_t i = 0; i < entries.size(); ++i)
-    if (entries[i].state == task_state::pending && !dead[i]) p.max_requirement = p.max_requirement.max_with(req[i]);
+    if (entries[i].state == task_state::pending && !dead[i])
+      p.max_requirement = p.max_requirement.max_with(req[i]);
   p.largest = p.max_requirement;
   for (const auto& s : p.subteams) p.largest = p.largest.max_with(s.members_cap);
   for (std::size_t i = 0; i < entries.size(); ++i) {
@@ -244,8 +249,10 @@ template <Task T, Agent A, DurationFunction F, class Nav, class P>
     auto& t = p.tasks[static_cast<std::size_t>(s)];
     for (task_id q : entries[i].before) {
       const auto& e = entries[static_cast<std::size_t>(find(q))];
-      if (e.state == task_state::executing) t.ready_after = std::max(t.ready_after, e.expected_end);
-      else if (e.state == task_state::pending) t.preds.push_back(search_of[static_cast<std::size_t>(find(q))]);
+      if (e.state == task_state::executing)
+        t.ready_after = std::max(t.ready_after, e.expected_end);
+      else if (e.state == task_state::pending)
+        t.preds.push_back(search_of[static_cast<std::size_t>(find(q))]);
     }
   }
   // Macros: together groups and singletons, in a fixed topological order (Kahn, ties by
@@ -275,7 +282,8 @@ template <Task T, Agent A, DurationFunction F, class Nav, class P>
   for (std::size_t m = 0; m < nm; ++m)
     for (int t : p.macros[m])
       for (int q : p.tasks[static_cast<std::size_t>(t)].preds) {
-        succ[static_cast<std::size_t>(p.tasks[static_cast<std::size_t>(q)].macro)].push_back(static_cast<int>(m));
+        succ[static_cast<std::size_t>(p.tasks[static_cast<std::size_t>(q)].macro)].push_back(
+            static_cast<int>(m));
         ++indeg[m];
       }
   p.macro_rank.assign(nm, -1);
@@ -297,7 +305,8 @@ template <Task T, Agent A, DurationFunction F, class Nav, class P>
   for (int m : by_rank)
     for (int t : p.macros[static_cast<std::size_t>(m)]) {
       auto& task = p.tasks[static_cast<std::size_t>(t)];
-      for (int q : task.preds) task.depth = std::max(task.depth, p.tasks[static_cast<std::size_t>(q)].depth + 1);
+      for (int q : task.preds)
+        task.depth = std::max(task.depth, p.tasks[static_cast<std::size_t>(q)].depth + 1);
     }
   // Arrivals and gathering tables of the search tasks.
   const std::size_t nt = p.tasks.size();
@@ -305,7 +314,8 @@ template <Task T, Agent A, DurationFunction F, class Nav, class P>
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const int s = search_of[i];
     if (s < 0) continue;
-    for (std::size_t r = 0; r < n_agents; ++r) p.arrival(static_cast<Eigen::Index>(r), s) = arrive[i][r];
+    for (std::size_t r = 0; r < n_agents; ++r)
+      p.arrival(static_cast<Eigen::Index>(r), s) = arrive[i][r];
   }
   std::vector<double> times;
   for (std::size_t t = 0; t < nt; ++t) {
@@ -319,14 +329,17 @@ template <Task T, Agent A, DurationFunction F, class Nav, class P>
         if (p.agents[r].caps.contains_index(a) && x < infinity) times.push_back(x);
       }
       const std::size_t keep = std::min<std::size_t>(p.largest[a], times.size());
-      std::partial_sort(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(keep), times.end());
+      std::partial_sort(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(keep),
+                        times.end());
       task.gather[a].assign(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(keep));
     }
   }
   // A subteam moves between regions as its slowest member: with a speed-only model at the
   // lower of the nominal speed and the slowest usable agent's, otherwise as that agent.
-  [[maybe_unused]] const double speed = slowest == nullptr ? opt.nominal_speed
-                                          : std::min(opt.nominal_speed, static_cast<double>(agent_traits<A>::max_speed(*slowest)));
+  [[maybe_unused]] const double speed =
+      slowest == nullptr
+          ? opt.nominal_speed
+          : std::min(opt.nominal_speed, static_cast<double>(agent_traits<A>::max_speed(*slowest)));
   auto move = [&](const P& from, const P& to) -> double {
     if constexpr (hulk::detail::agent_aware_navigation<Nav, A, P>) {
       if (slowest != nullptr) return hulk::travel_time(in.nav, *slowest, from, to);
@@ -343,7 +356,8 @@ template <Task T, Agent A, DurationFunction F, class Nav, class P>
   p.from_prefix.resize(static_cast<Eigen::Index>(p.subteams.size()), static_cast<Eigen::Index>(nt));
   for (std::size_t k = 0; k < p.subteams.size(); ++k)
     for (std::size_t b = 0; b < nt; ++b)
-      p.from_prefix(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(b)) = move(p.subteams[k].prefix_center, p.tasks[b].center);
+      p.from_prefix(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(b)) =
+          move(p.subteams[k].prefix_center, p.tasks[b].center);
   // Standalone lower bounds on each task's end (for the remaining-task bound): whatever
   // subteam takes it starts once enough capable agents for its requirement can be there
   // (an existing subteam too: its start includes that gathering), and never before the
@@ -376,8 +390,8 @@ template <Task T, Agent A, DurationFunction F, class Nav, class P>
 /// mismatched dimensions, subteams that overlap) and `hulk::graph_error` for cyclic
 /// relations among pending tasks.
 template <Task T, Agent A, DurationFunction F, class Nav>
-[[nodiscard]] search_problem<position_of<A>> make_search_problem(const assignment_problem<T, A, F, Nav>& in,
-                                                                 const search_options& opt) {
+[[nodiscard]] search_problem<position_of<A>> make_search_problem(
+    const assignment_problem<T, A, F, Nav>& in, const search_options& opt) {
   using P = position_of<A>;
   search_problem<P> p;
   p.now = in.now;
@@ -385,17 +399,19 @@ template <Task T, Agent A, DurationFunction F, class Nav>
   p.semantics = opt.semantics;
   const auto entries = in.tasks;
   if (in.num_actions > max_capacity_actions)
-    throw invalid_argument("assignment problem: " + std::to_string(in.num_actions) + " actions exceed the limit of " +
-                           std::to_string(max_capacity_actions));
+    throw invalid_argument("assignment problem: " + std::to_string(in.num_actions) +
+                           " actions exceed the limit of " + std::to_string(max_capacity_actions));
   if (!std::isfinite(in.now)) throw invalid_argument("assignment problem: `now` must be finite");
-  if (!(opt.nominal_speed > 0.0)) throw invalid_argument("assignment search: nominal_speed must be > 0");
+  if (!(opt.nominal_speed > 0.0))
+    throw invalid_argument("assignment search: nominal_speed must be > 0");
   // Tasks by id.
   std::map<task_id, int> entry_of;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const auto& e = entries[i];
     if (!e.id.valid()) throw invalid_argument("assignment problem: a task entry has no id");
     if (!entry_of.emplace(e.id, static_cast<int>(i)).second)
-      throw invalid_argument("assignment problem: task id " + std::to_string(e.id.value()) + " appears twice");
+      throw invalid_argument("assignment problem: task id " + std::to_string(e.id.value()) +
+                             " appears twice");
     const bool live = e.state == task_state::pending || e.state == task_state::executing;
     if (live && e.task == nullptr)
       throw invalid_argument("assignment problem: " + std::string(to_string(e.state)) + " task " +
@@ -419,20 +435,24 @@ template <Task T, Agent A, DurationFunction F, class Nav>
     const A& a = in.agents[i];
     const agent_id id = agent_id_of(a, i);
     if (!agent_of.emplace(id, i).second)
-      throw invalid_argument("assignment problem: agent id " + std::to_string(id.value()) + " appears twice");
+      throw invalid_argument("assignment problem: agent id " + std::to_string(id.value()) +
+                             " appears twice");
     if (!(agent_traits<A>::max_speed(a) > 0.0))
-      throw invalid_argument("assignment problem: agent " + std::to_string(id.value()) + " has a non-positive speed");
+      throw invalid_argument("assignment problem: agent " + std::to_string(id.value()) +
+                             " has a non-positive speed");
     const auto& x = agent_traits<A>::position(a);
     if (dim < 0) dim = x.size();
     if (x.size() != dim || agent_traits<A>::available_position(a).size() != dim)
-      throw invalid_argument("assignment problem: agent " + std::to_string(id.value()) + " has dimension " +
-                             std::to_string(x.size()) + ", the first agent " + std::to_string(dim));
+      throw invalid_argument("assignment problem: agent " + std::to_string(id.value()) +
+                             " has dimension " + std::to_string(x.size()) + ", the first agent " +
+                             std::to_string(dim));
   }
   std::vector<char> out(in.agents.size(), 0);
   for (agent_id id : in.unavailable) {
     const auto it = agent_of.find(id);
     if (it == agent_of.end())
-      throw invalid_argument("assignment problem: unavailable agent " + std::to_string(id.value()) + " is not in the fleet");
+      throw invalid_argument("assignment problem: unavailable agent " + std::to_string(id.value()) +
+                             " is not in the fleet");
     out[it->second] = 1;
   }
   // Existing subteams.
@@ -444,24 +464,33 @@ template <Task T, Agent A, DurationFunction F, class Nav>
     std::map<task_id, int> on_task;
     for (std::size_t k = 0; k < in.subteams.size(); ++k) {
       const active_subteam& s = in.subteams[k];
-      const std::string name = "assignment problem: subteam " + (s.id.valid() ? std::to_string(s.id.value()) : std::string("(invalid)"));
+      const std::string name =
+          "assignment problem: subteam " +
+          (s.id.valid() ? std::to_string(s.id.value()) : std::string("(invalid)"));
       if (!s.id.valid() || !(s.id < in.first_new_team))
-        throw invalid_argument(name + ": existing subteam ids must be valid and below first_new_team (" +
+        throw invalid_argument(name +
+                               ": existing subteam ids must be valid and below first_new_team (" +
                                std::to_string(in.first_new_team.value()) + ")");
-      if (!ids.emplace(s.id, static_cast<int>(k)).second) throw invalid_argument(name + " appears twice");
+      if (!ids.emplace(s.id, static_cast<int>(k)).second)
+        throw invalid_argument(name + " appears twice");
       const int e = find(s.executing);
       if (entries[static_cast<std::size_t>(e)].state != task_state::executing)
-        throw invalid_argument(name + " works on task " + std::to_string(s.executing.value()) + ", which is " +
-                               std::string(to_string(entries[static_cast<std::size_t>(e)].state)) + ", not executing");
+        throw invalid_argument(
+            name + " works on task " + std::to_string(s.executing.value()) + ", which is " +
+            std::string(to_string(entries[static_cast<std::size_t>(e)].state)) + ", not executing");
       if (!on_task.emplace(s.executing, static_cast<int>(k)).second)
-        throw invalid_argument(name + " and another subteam both execute task " + std::to_string(s.executing.value()));
+        throw invalid_argument(name + " and another subteam both execute task " +
+                               std::to_string(s.executing.value()));
       for (agent_id m : s.members) {
         const auto it = agent_of.find(m);
         if (it == agent_of.end())
-          throw invalid_argument(name + ": member " + std::to_string(m.value()) + " is not in the fleet");
+          throw invalid_argument(name + ": member " + std::to_string(m.value()) +
+                                 " is not in the fleet");
         if (team_of[it->second] >= 0)
-          throw invalid_argument(name + ": member " + std::to_string(m.value()) + " is also in subteam " +
-                                 std::to_string(in.subteams[static_cast<std::size_t>(team_of[it->second])].id.value()));
+          throw invalid_argument(
+              name + ": member " + std::to_string(m.value()) + " is also in subteam " +
+              std::to_string(
+                  in.subteams[static_cast<std::size_t>(team_of[it->second])].id.value()));
         team_of[it->second] = static_cast<int>(k);
         release[it->second] = std::max(in.now, entries[static_cast<std::size_t>(e)].expected_end);
         release_task[it->second] = e;
@@ -483,12 +512,14 @@ template <Task T, Agent A, DurationFunction F, class Nav>
     if (release_task[i] >= 0 && own < release[i]) {
       // On an executing task: free when it ends, in its region (never taken off it).
       ag.free_at = release[i];
-      ag.free_pos = to_position<P>(task_traits<T>::center(*entries[static_cast<std::size_t>(release_task[i])].task), dim,
-                                   "a task region");
+      ag.free_pos = to_position<P>(
+          task_traits<T>::center(*entries[static_cast<std::size_t>(release_task[i])].task), dim,
+          "a task region");
     }
     for (std::size_t k = 0; k < in.num_actions; ++k)
       if (ag.caps.contains_index(k)) ++p.fleet[k];
-    if (slowest == nullptr || agent_traits<A>::max_speed(a) < agent_traits<A>::max_speed(*slowest)) slowest = &a;
+    if (slowest == nullptr || agent_traits<A>::max_speed(a) < agent_traits<A>::max_speed(*slowest))
+      slowest = &a;
     p.agents.push_back(std::move(ag));
   }
   p.fleet_size = std::max<double>(1.0, static_cast<double>(p.agents.size()));
@@ -515,18 +546,22 @@ template <Task T, Agent A, DurationFunction F, class Nav>
   std::vector<char> dead(entries.size(), 0);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     if (entries[i].state != task_state::pending) continue;
-    task_traits<T>::for_each_subtask(*entries[i].task, [&](std::size_t n, std::size_t a, const auto&) {
+    task_traits<T>::for_each_subtask(*entries[i].task, [&](std::size_t n, std::size_t a,
+                                                           const auto&) {
       capacity_vector::check_action(a);
       if (a >= in.num_actions)
-        throw invalid_argument("assignment problem: task " + std::to_string(entries[i].id.value()) + " needs action " +
-                               std::to_string(a) + ", beyond the " + std::to_string(in.num_actions) + " actions");
+        throw invalid_argument("assignment problem: task " + std::to_string(entries[i].id.value()) +
+                               " needs action " + std::to_string(a) + ", beyond the " +
+                               std::to_string(in.num_actions) + " actions");
       if (n == 0)
         throw invalid_argument("assignment problem: task " + std::to_string(entries[i].id.value()) +
                                " has a subtask needing 0 agents");
-      req[i][a] = std::max<capacity_vector::value_type>(req[i][a], static_cast<capacity_vector::value_type>(n));
+      req[i][a] = std::max<capacity_vector::value_type>(
+          req[i][a], static_cast<capacity_vector::value_type>(n));
     });
   }
-  return finish_search_problem(in, opt, std::move(p), entries, find, req, dead, search_of, dim, slowest);
+  return finish_search_problem(in, opt, std::move(p), entries, find, req, dead, search_of, dim,
+                               slowest);
 }
 
 }  // namespace hulk::assign::detail

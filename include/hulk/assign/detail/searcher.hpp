@@ -45,7 +45,8 @@ class searcher {
   }
 
   template <class Stop, class Observer>
-  assignment_result run(std::size_t depth_target, std::size_t max_subteams, const Stop& stop, Observer& obs) {
+  assignment_result run(std::size_t depth_target, std::size_t max_subteams, const Stop& stop,
+                        Observer& obs) {
     depth_target_ = depth_target;
     max_subteams_ = max_subteams;
     best_per_k_.assign(max_subteams + 1, infinity);
@@ -55,8 +56,9 @@ class searcher {
     std::sort(static_order_.begin(), static_order_.end(),
               [&](int a, int b) { return task(a).static_lb_end < task(b).static_lb_end; });
     work_order_ = order;
-    std::sort(work_order_.begin(), work_order_.end(),
-              [&](int a, int b) { return task(a).profile.total_work > task(b).profile.total_work; });
+    std::sort(work_order_.begin(), work_order_.end(), [&](int a, int b) {
+      return task(a).profile.total_work > task(b).profile.total_work;
+    });
     // The least progress term of any leaf: all pending work but the depth_target largest.
     double top = 0.0;
     for (std::size_t q = 0; q < std::min(depth_target, work_order_.size()); ++q)
@@ -69,7 +71,8 @@ class searcher {
     out.stats = stats_;
     out.stats.formability_checks = oracle_.checks();
     out.stats.time_s = watch.elapsed();
-    out.status = stopped_ ? stop_reason_ : (ranked_.empty() ? hulk::status::infeasible : hulk::status::optimal);
+    out.status = stopped_ ? stop_reason_
+                          : (ranked_.empty() ? hulk::status::infeasible : hulk::status::optimal);
     out.ranked = ranked_;
     if (!ranked_.empty()) out.best = ranked_.front();
     out.best_per_k.assign(best_per_k_.begin() + 1, best_per_k_.end());
@@ -137,8 +140,10 @@ class searcher {
         double st = tk.ready_after;
         for (int q : tk.preds) st = std::max(st, end[static_cast<std::size_t>(q)]);
         const int prev = prev_[static_cast<std::size_t>(t)];
-        if (prev < 0) st = std::max(st, first_start(t, s));
-        else st = std::max(st, end[static_cast<std::size_t>(prev)] + travel(prev, t));
+        if (prev < 0)
+          st = std::max(st, first_start(t, s));
+        else
+          st = std::max(st, end[static_cast<std::size_t>(prev)] + travel(prev, t));
         start_[static_cast<std::size_t>(t)] = st;
         common = std::max(common, st);
       }
@@ -185,7 +190,9 @@ class searcher {
       if (assigned_[static_cast<std::size_t>(t)]) continue;
       const auto& tk = task(t);
       if (std::max(base, tk.static_lb_end) >= best) break;
-      const double e = stamp_[static_cast<std::size_t>(t)] == bound_round_ ? memo_[static_cast<std::size_t>(t)] : end_bound(t);
+      const double e = stamp_[static_cast<std::size_t>(t)] == bound_round_
+                           ? memo_[static_cast<std::size_t>(t)]
+                           : end_bound(t);
       if (!std::isfinite(e)) continue;
       const double w = tk.profile.total_work;
       if (works_.size() < r) {
@@ -198,7 +205,8 @@ class searcher {
         works_.back() = w;
         std::push_heap(works_.begin(), works_.end(), std::greater<>());
       }
-      if (works_.size() == r) best = std::min(best, std::max(base, e) + std::max(work_left - top, 0.0) / p_.fleet_size);
+      if (works_.size() == r)
+        best = std::min(best, std::max(base, e) + std::max(work_left - top, 0.0) / p_.fleet_size);
     }
     return best;
   }
@@ -218,7 +226,8 @@ class searcher {
       const subteam& s = subs_[k];
       if (s.length == 0) {  // an existing subteam not extended yet
         if (!can_open || !s.cap.max_with(tk.profile.requirement).fits_in(room)) continue;
-        e = std::min(e, p_.subteams[static_cast<std::size_t>(s.existing)].prefix_end + from_prefix(s.existing, t));
+        e = std::min(e, p_.subteams[static_cast<std::size_t>(s.existing)].prefix_end +
+                            from_prefix(s.existing, t));
         continue;
       }
       if (opt_.max_tasks_per_subteam > 0 && s.length >= opt_.max_tasks_per_subteam) continue;
@@ -278,8 +287,10 @@ class searcher {
       const subteam& s = subs_[k];
       if (opt_.max_tasks_per_subteam > 0 && s.length + 1 > opt_.max_tasks_per_subteam) return false;
       const capacity_vector merged = s.cap.max_with(req);
-      if (s.length > 0) used -= s.cap;
-      else ++open;
+      if (s.length > 0)
+        used -= s.cap;
+      else
+        ++open;
       used += merged;
     }
     if (open > max_subteams_ || !used.fits_in(p_.fleet)) return false;
@@ -354,7 +365,8 @@ class searcher {
       bool removable = true;
       for (int t : p_.macros[static_cast<std::size_t>(u)]) {
         const int k = sub_of_[static_cast<std::size_t>(t)];
-        if (subs_[static_cast<std::size_t>(k)].last != t || dependents_[static_cast<std::size_t>(t)] > 0) {
+        if (subs_[static_cast<std::size_t>(k)].last != t ||
+            dependents_[static_cast<std::size_t>(t)] > 0) {
           removable = false;
           break;
         }
@@ -411,8 +423,8 @@ class searcher {
   [[nodiscard]] double append_end_bound(std::size_t k, int t) const {
     const subteam& s = subs_[k];
     if (s.length == 0)
-      return p_.subteams[static_cast<std::size_t>(s.existing)].prefix_end + from_prefix(s.existing, t) +
-             task(t).min_duration;
+      return p_.subteams[static_cast<std::size_t>(s.existing)].prefix_end +
+             from_prefix(s.existing, t) + task(t).min_duration;
     return parent_end_[static_cast<std::size_t>(s.last)] + travel(s.last, t) + task(t).min_duration;
   }
 
@@ -450,7 +462,8 @@ class searcher {
       if (!ready(m)) continue;
       bool hopeless = false;
       for (int t : p_.macros[static_cast<std::size_t>(m)])
-        if (std::isfinite(limit) && task(t).static_lb_end + least_progress_ >= limit) hopeless = true;
+        if (std::isfinite(limit) && task(t).static_lb_end + least_progress_ >= limit)
+          hopeless = true;
       if (hopeless) {
         ++stats_.nodes_pruned;
         continue;
@@ -463,8 +476,10 @@ class searcher {
         for (std::size_t i = 0; i < targets.size() && !dead; ++i) {
           const std::size_t k = static_cast<std::size_t>(targets[i]);
           if (k < subs_.size())
-            dead = std::isfinite(limit) &&
-                   append_end_bound(k, p_.macros[static_cast<std::size_t>(m)][i]) + least_progress_ >= limit;
+            dead =
+                std::isfinite(limit) &&
+                append_end_bound(k, p_.macros[static_cast<std::size_t>(m)][i]) + least_progress_ >=
+                    limit;
         }
         if (dead) {
           ++stats_.nodes_pruned;
@@ -502,7 +517,8 @@ class searcher {
     parent_end_.clear();
     for (const child& c : children) {
       if (stopped_) return;
-      const std::span<const int> targets(pool.data() + c.targets, p_.macros[static_cast<std::size_t>(c.macro)].size());
+      const std::span<const int> targets(pool.data() + c.targets,
+                                         p_.macros[static_cast<std::size_t>(c.macro)].size());
       const double lim = prune_limit(c.macro, targets);
       if (std::isfinite(lim) && c.lb >= lim) {
         ++stats_.nodes_pruned;
@@ -520,7 +536,8 @@ class searcher {
   /// A limit no leaf can need to beat: the keep_best-th best leaf, or with exact_per_k the
   /// worst best over all subteam counts; infinity (prune nothing) until then.
   [[nodiscard]] double global_limit() const {
-    double limit = ranked_.size() >= std::max<std::size_t>(opt_.keep_best, 1) ? ranked_.back().xi : infinity;
+    double limit =
+        ranked_.size() >= std::max<std::size_t>(opt_.keep_best, 1) ? ranked_.back().xi : infinity;
     if (opt_.exact_per_k)
       for (std::size_t k = 1; k < best_per_k_.size(); ++k) limit = std::max(limit, best_per_k_[k]);
     return std::isfinite(limit) ? limit - 1e-12 * std::max(1.0, std::abs(limit)) : infinity;
@@ -529,13 +546,16 @@ class searcher {
   /// The value a child's bound must beat: the keep_best-th best leaf, and with exact_per_k
   /// the worst best among the subteam counts still reachable.
   [[nodiscard]] double prune_limit(int macro, std::span<const int> targets) const {
-    double limit = ranked_.size() >= std::max<std::size_t>(opt_.keep_best, 1) ? ranked_.back().xi : infinity;
+    double limit =
+        ranked_.size() >= std::max<std::size_t>(opt_.keep_best, 1) ? ranked_.back().xi : infinity;
     if (opt_.exact_per_k) {
       // Subteam counts reachable below the child: from its count to its count plus the
       // tasks still to place.
       std::size_t k_now = open_;
       for (int k : targets)
-        if (static_cast<std::size_t>(k) >= subs_.size() || subs_[static_cast<std::size_t>(k)].length == 0) ++k_now;
+        if (static_cast<std::size_t>(k) >= subs_.size() ||
+            subs_[static_cast<std::size_t>(k)].length == 0)
+          ++k_now;
       const std::size_t placed = p_.macros[static_cast<std::size_t>(macro)].size();
       const std::size_t k_max = std::min(max_subteams_, k_now + (depth_target_ - depth_ - placed));
       double worst = -infinity;

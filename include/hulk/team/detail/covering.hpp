@@ -77,9 +77,10 @@ struct request_bounds {
       for (std::size_t a = 0; a < in.num_actions; ++a)
         if (in.caps[i].contains_index(a)) ++b.pinned_count[k][a];
     for (std::size_t a = 0; a < in.num_actions; ++a)
-      b.deficit[k][a] = r.lower[a] > b.pinned_count[k][a]
-                            ? static_cast<capacity_vector::value_type>(r.lower[a] - b.pinned_count[k][a])
-                            : 0;
+      b.deficit[k][a] =
+          r.lower[a] > b.pinned_count[k][a]
+              ? static_cast<capacity_vector::value_type>(r.lower[a] - b.pinned_count[k][a])
+              : 0;
     b.needed[k] = mask_of(r.lower, in.num_actions);
     b.short_of[k] = mask_of(b.deficit[k], in.num_actions);
   }
@@ -128,9 +129,12 @@ template <class Allowed, class PerK>
       if (per_k(k, caps) == 0) continue;
       order.clear();
       for (std::size_t i : agents)
-        if (allowed(i, k)) order.emplace_back(in.start(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)), i);
+        if (allowed(i, k))
+          order.emplace_back(in.start(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)),
+                             i);
       const std::size_t take = std::min(budget, order.size());
-      std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(take), order.end());
+      std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(take),
+                        order.end());
       for (std::size_t q = 0; q < take; ++q) keep[order[q].second][k] = 1;
     }
   }
@@ -153,7 +157,8 @@ inline void distribute(const std::vector<agent_group>& groups, const group_solut
 
 /// Step 1 (see the file comment). Returns T* of the pool, or infinity when even every
 /// finite pair cannot cover the deficits.
-[[nodiscard]] inline time_point least_latest_start(const formation_input& in, const request_bounds& b,
+[[nodiscard]] inline time_point least_latest_start(const formation_input& in,
+                                                   const request_bounds& b,
                                                    const std::vector<std::size_t>& pool,
                                                    time_point floor, formation_result& out) {
   const std::size_t nk = in.requests.size(), na = in.num_actions;
@@ -169,9 +174,11 @@ inline void distribute(const std::vector<agent_group>& groups, const group_solut
       if (d == 0) continue;
       capable.clear();
       for (std::size_t i : pool)
-        if (in.caps[i].contains_index(a) && start_of(in, i, k) < infinity) capable.push_back(start_of(in, i, k));
+        if (in.caps[i].contains_index(a) && start_of(in, i, k) < infinity)
+          capable.push_back(start_of(in, i, k));
       if (capable.size() < d) return infinity;
-      std::nth_element(capable.begin(), capable.begin() + static_cast<std::ptrdiff_t>(d - 1), capable.end());
+      std::nth_element(capable.begin(), capable.begin() + static_cast<std::ptrdiff_t>(d - 1),
+                       capable.end());
       bound = std::max(bound, capable[d - 1]);
     }
   if (bound == -infinity) return floor;  // nothing to cover
@@ -181,13 +188,7 @@ inline void distribute(const std::vector<agent_group>& groups, const group_solut
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());
   auto feasible = [&](double limit) {
-    group_problem gp;
-    gp.num_actions = na;
-    gp.num_subteams = nk;
-    gp.at_least = b.deficit;
-    gp.at_most.assign(nk, {});
-    gp.limited.assign(nk, 0);
-    gp.useful = b.short_of;
+    group_problem gp = covering_problem(na, b.deficit, b.short_of);
     gp.groups = group_agents(in, pool, nk, [&](std::size_t i, std::size_t k) {
       return relevant(i, k) && start_of(in, i, k) <= limit ? 0.0 : infinity;
     });
@@ -199,14 +200,17 @@ inline void distribute(const std::vector<agent_group>& groups, const group_solut
   std::size_t lo = 0, hi = times.size();
   if (floor >= bound) {
     if (feasible(floor)) return floor;
-    lo = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), floor) - times.begin());
+    lo = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), floor) -
+                                  times.begin());
   }
   if (lo >= times.size() || !feasible(times.back())) return infinity;
   hi = times.size() - 1;
   while (lo < hi) {
     const std::size_t mid = lo + (hi - lo) / 2;
-    if (feasible(times[mid])) hi = mid;
-    else lo = mid + 1;
+    if (feasible(times[mid]))
+      hi = mid;
+    else
+      lo = mid + 1;
   }
   return std::max(floor, times[hi]);
 }
@@ -236,7 +240,9 @@ inline void distribute(const std::vector<agent_group>& groups, const group_solut
   const time_point t_star = least_latest_start(in, b, pool, floor, out);
   if (!(t_star < infinity)) {
     out.status = hulk::status::infeasible;
-    out.message = "the fleet cannot cover every subteam's lower bounds (agents that can get there, each in one subteam)";
+    out.message =
+        "the fleet cannot cover every subteam's lower bounds (agents that can get there, each in "
+        "one subteam)";
     return out;
   }
   // Step 2.
@@ -252,13 +258,7 @@ inline void distribute(const std::vector<agent_group>& groups, const group_solut
       return c;
     };
     const auto keep = earliest_candidates(in, pool, nk, allowed, per_k);
-    group_problem gp;
-    gp.num_actions = na;
-    gp.num_subteams = nk;
-    gp.at_least = b.deficit;
-    gp.at_most.assign(nk, {});
-    gp.limited.assign(nk, 0);
-    gp.useful = b.short_of;
+    group_problem gp = covering_problem(na, b.deficit, b.short_of);
     gp.groups = group_agents(in, pool, nk, [&](std::size_t i, std::size_t k) {
       return keep[i][k] ? start_of(in, i, k) : infinity;
     });
@@ -275,7 +275,8 @@ inline void distribute(const std::vector<agent_group>& groups, const group_solut
   out.total_start = pinned_total;
   std::vector<capacity_vector> have = b.pinned_count;
   for (std::size_t k = 0; k < nk; ++k) {
-    for (std::size_t i : in.requests[k].pinned) out.subteams[k].push_back({in.ids[i], i, start_of(in, i, k), false, true, 0});
+    for (std::size_t i : in.requests[k].pinned)
+      out.subteams[k].push_back({in.ids[i], i, start_of(in, i, k), false, true, 0});
     for (std::size_t i : core[k]) {
       taken[i] = 1;
       out.subteams[k].push_back({in.ids[i], i, start_of(in, i, k), false, false, 0});
@@ -291,7 +292,8 @@ inline void distribute(const std::vector<agent_group>& groups, const group_solut
     for (std::size_t k = 0; k < nk; ++k)
       for (std::size_t a = 0; a < na; ++a)
         if (((b.needed[k] >> a) & 1u) != 0) {
-          room[k][a] = static_cast<capacity_vector::value_type>(std::max(b.upper[k][a], have[k][a]) - have[k][a]);
+          room[k][a] = static_cast<capacity_vector::value_type>(
+              std::max(b.upper[k][a], have[k][a]) - have[k][a]);
           any = any || room[k][a] > 0;
         }
     if (any) {

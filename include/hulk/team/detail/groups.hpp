@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "hulk/core/capacity.hpp"
@@ -49,6 +50,21 @@ struct group_problem {
   std::vector<std::uint64_t> useful{};
 };
 
+/// A covering problem: `at_least` per subteam, no upper bounds, members capable of one of
+/// `useful[k]`; the groups are added by the caller.
+[[nodiscard]] inline group_problem covering_problem(std::size_t num_actions,
+                                                    std::vector<capacity_vector> at_least,
+                                                    std::vector<std::uint64_t> useful) {
+  group_problem gp;
+  gp.num_actions = num_actions;
+  gp.num_subteams = at_least.size();
+  gp.at_most.assign(at_least.size(), {});
+  gp.limited.assign(at_least.size(), 0);
+  gp.at_least = std::move(at_least);
+  gp.useful = std::move(useful);
+  return gp;
+}
+
 enum class group_objective {
   feasibility,  ///< Any solution.
   min_cost,     ///< Least total cost.
@@ -64,7 +80,8 @@ struct group_solution {
 };
 
 /// Solves a group problem exactly (see the file comment).
-[[nodiscard]] inline group_solution solve_groups(const group_problem& p, group_objective objective) {
+[[nodiscard]] inline group_solution solve_groups(const group_problem& p,
+                                                 group_objective objective) {
   group_solution out;
   const std::size_t ng = p.groups.size(), nk = p.num_subteams;
   out.count.assign(ng, std::vector<std::size_t>(nk, 0));
@@ -202,8 +219,9 @@ struct group_solution {
       net.add(source, g0 + q, static_cast<long>(p.groups[g].agents.size()), 0.0);
       for (std::size_t k = 0; k < nk; ++k)
         if (z[g][k] != none && demand[k] > 0)
-          arcs.push_back({net.add(g0 + q, k0 + k, demand[k], costed ? micros(p.groups[g].cost[k]) : 0.0),
-                          {g, k}});
+          arcs.push_back(
+              {net.add(g0 + q, k0 + k, demand[k], costed ? micros(p.groups[g].cost[k]) : 0.0),
+               {g, k}});
     }
     for (std::size_t k = 0; k < nk; ++k)
       if (demand[k] > 0) net.add(k0 + k, sink, demand[k], 0.0);
@@ -222,7 +240,8 @@ struct group_solution {
   for (std::size_t g = 0; g < ng; ++g)
     for (std::size_t k = 0; k < nk; ++k) {
       out.members += out.count[g][k];
-      if (out.count[g][k] > 0) out.cost += static_cast<double>(out.count[g][k]) * p.groups[g].cost[k];
+      if (out.count[g][k] > 0)
+        out.cost += static_cast<double>(out.count[g][k]) * p.groups[g].cost[k];
     }
   out.status = hulk::status::optimal;
   return out;

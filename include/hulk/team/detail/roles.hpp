@@ -83,15 +83,19 @@ namespace hulk::team::detail {
   if (required > 0 && !feasible(floor)) {
     if (times.empty() || !feasible(times.back())) {
       out.status = hulk::status::infeasible;
-      out.message = "the fleet cannot cover every subteam's lower bounds with distinct agents, one role each";
+      out.message =
+          "the fleet cannot cover every subteam's lower bounds with distinct agents, one role each";
       return out;
     }
-    std::size_t lo = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), floor) - times.begin());
+    std::size_t lo = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), floor) -
+                                              times.begin());
     std::size_t hi = times.size() - 1;
     while (lo < hi) {
       const std::size_t mid = lo + (hi - lo) / 2;
-      if (feasible(times[mid])) hi = mid;
-      else lo = mid + 1;
+      if (feasible(times[mid]))
+        hi = mid;
+      else
+        lo = mid + 1;
     }
     t_star = std::max(floor, times[hi]);
   }
@@ -110,7 +114,8 @@ namespace hulk::team::detail {
       if (net.flow(e) <= 0) continue;
       const arc& a = arcs[q];
       used[a.agent] = 1;
-      out.subteams[a.subteam].push_back({in.ids[a.agent], a.agent, a.t, false, pinned_to[a.agent] >= 0, a.action});
+      out.subteams[a.subteam].push_back(
+          {in.ids[a.agent], a.agent, a.t, false, pinned_to[a.agent] >= 0, a.action});
     }
   }
   for (std::size_t k = 0; k < nk; ++k)
@@ -145,7 +150,8 @@ namespace hulk::team::detail {
         const arc& a = arcs[q];
         if (a.t <= t_star && !used[a.agent] && pinned_to[a.agent] < 0 &&
             b.upper[a.subteam][a.action] > b.lower[a.subteam][a.action])
-          e_of.emplace_back(net.add(agent0 + a.agent, slot(a.subteam, a.action), 1, micros(a.t)), q);
+          e_of.emplace_back(net.add(agent0 + a.agent, slot(a.subteam, a.action), 1, micros(a.t)),
+                            q);
       }
       net.min_cost_max_flow(source, sink);
       for (const auto& [e, q] : e_of) {
