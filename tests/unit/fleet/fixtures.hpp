@@ -1,0 +1,175 @@
+// Small seeded fleet scenarios shaped like SCENARIO.md (types A/B/C, two bases, missions of
+// the paper's template), run end to end: the coordinator drives the headless world.
+#pragma once
+
+#include <hulk/fleet.hpp>
+#include <hulk/sim.hpp>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../../harness/fleet_run_checker.hpp"
+
+namespace fleet_fixture {
+
+using world_t = hulk::sim::world<>;
+
+/// The world as the coordinator's executor: its clock, views and the last step's events.
+struct executor {
+  world_t& w;
+  std::span<const hulk::sim::world_event> last{};
+  using problem_type = world_t::problem_type;
+  using buffers_type = world_t::buffers_type;
+  [[nodiscard]] hulk::time_point now() const { return w.now(); }
+  [[nodiscard]] problem_type view(hulk::task_id t, std::span<const hulk::agent_id> m, buffers_type& b,
+                                  hulk::time_point nb) const {
+    return w.view(t, m, b, nb);
+  }
+  [[nodiscard]] auto state(hulk::agent_id a) const { return w.state(a); }
+  [[nodiscard]] std::span<const hulk::sim::world_event> events() const { return last; }
+};
+
+struct recorder {
+  std::vector<hulk::fleet::trace_record> records;
+  void on_trace(const hulk::fleet::trace_record& r) { records.push_back(r); }
+};
+
+using coordinator_t = hulk::fleet::coordinator<2, hulk::saturating_duration, hulk::straight_line_navigation, void,
+                                               hulk::fleet::hulk_planner, hulk::fleet::default_strategies<2>, recorder>;
+
+struct scenario_options {
+  unsigned seed = 1;
+  int agents = 24;
+  int missions = 2;
+  int instances = 1;          ///< Template instances per mission
+  bool together = false;      ///< One start-together pair per mission (needs 2 instances)
+  double release_gap = 25.0;  ///< s between releases
+  double alpha = 0.0;         ///< Failure probability per agent (within the first 120 s)
+  double time_limit = 400.0;
+};
+
+struct run {
+  std::vector<hulk::fleet::mission_release<>> missions;
+  std::vector<double> release_at;
+  fleet_harness::run_facts facts;
+  recorder trace;
+  std::vector<hulk::sim::world_event> world_events;
+  std::vector<double> world_event_times;
+  std::size_t missions_done = 0, missions_total = 0, tasks_done = 0, tasks_total = 0;
+  double end_time = 0.0;
+  hulk::fleet::coordinator_statistics stats;
+};
+
+inline hulk::capability_set type_caps(int type) {
+  switch (type) {
+    case 0: return hulk::capability_set{hulk::action_id{0u}, hulk::action_id{1u}};
+    case 1: return hulk::capability_set{hulk::action_id{0u}, hulk::action_id{2u}};
+    default: return hulk::capability_set{hulk::action_id{1u}, hulk::action_id{2u}};
+  }
+}
+
+/// Runs a seeded scenario to its end (every mission over, or the time limit).
+inline run run_scenario(const scenario_options& o) {
+  std::mt19937 rng(o.seed);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(rng() % 1000000) / 1e6); };
+  auto pick = [&](int lo, int hi) { return lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1)); };
+  world_t w({.seed = o.seed});
+  run out;
+  std::vector<hulk::agent_id> ids;
+  const int a_count = o.agents / 4, b_count = (o.agents - a_count) / 2;
+  for (int i = 0; i < o.agents; ++i) {
+    const int type = i < a_count ? 0 : i < a_count + b_count ? 1 : 2;
+    const auto caps = type_caps(type);
+    const auto id = w.add_agent(i % 2 == 0 ? Eigen::Vector2d(3, 3) : Eigen::Vector2d(27, 22), 1.5, caps);
+    ids.push_back(id);
+    out.facts.agents[id] = caps;
+    if (o.alpha > 0 && uniform(0, 1) < o.alpha) w.schedule_failure(id, uniform(5, 120));
+  }
+  const hulk::saturating_duration eta({2.0, 3.0, 4.0});
+  int next = 0;
+  auto make_task = [&](const std::string& name, int kind) {
+    hulk::fleet::fleet_task<> t;
+    t.name = name;
+    t.eta = eta;
+    t.area.center = Eigen::Vector2d(uniform(4, 26), uniform(4, 21));
+    t.kind = kind == 0 ? hulk::task_kind::static_known
+             : kind == 1 ? (uniform(0, 1) < 0.5 ? hulk::task_kind::static_unknown : hulk::task_kind::static_known)
+                         : hulk::task_kind::dynamic_known;
+    const int n = kind == 0 ? pick(3, 6) : kind == 1 ? pick(3, 6) : pick(2, 4);
+    for (int j = 0; j < n; ++j) {
+      const double r = uniform(0, 2.5), ang = uniform(0, 6.28);
+      hulk::subtask_spec<2> s;
+      s.location = t.area.center + Eigen::Vector2d(r * std::cos(ang), r * std::sin(ang));
+      if (kind == 1) {
+        s.required = static_cast<std::size_t>(pick(1, 2));
+        s.action = hulk::action_id{0u};
+      } else {
+        s.required = static_cast<std::size_t>(kind == 0 ? pick(1, 3) : pick(2, 3));
+        s.action = hulk::action_id{static_cast<unsigned>(pick(1, 2))};
+      }
+      t.subtasks.push_back(s);
+    }
+    return t;
+  };
+  for (int m = 0; m < o.missions; ++m) {
+    hulk::fleet::mission_release<> rel;
+    rel.id = hulk::mission_id{static_cast<unsigned>(m)};
+    std::vector<int> inst;
+    for (int k = 0; k < o.instances; ++k) {
+      const int i = next++;
+      const std::string d = "del_" + std::to_string(i), s = "surv_" + std::to_string(i), c = "cap_" + std::to_string(i);
+      rel.formula += (rel.formula.empty() ? "" : " & ") + ("F(" + d + " & F " + s + ") & (!" + c + " U " + s + ") & F " + c);
+      rel.tasks.push_back(make_task(d, 0));
+      rel.tasks.push_back(make_task(s, 1));
+      rel.tasks.push_back(make_task(c, 2));
+      inst.push_back(i);
+    }
+    if (o.together && inst.size() >= 2)
+      rel.formula += " & F(del_" + std::to_string(inst[0]) + " & surv_" + std::to_string(inst[1]) + ")";
+    out.missions.push_back(rel);
+    out.release_at.push_back(m * o.release_gap);
+  }
+  coordinator_t co(ids);
+  executor ex{w};
+  std::size_t released = 0;
+  while (w.now() < o.time_limit) {
+    while (released < out.missions.size() && out.release_at[released] <= w.now() + 1e-9) {
+      const auto& m = out.missions[released];
+      const auto r = co.release(m, w.now());
+      if (r.status != hulk::status::optimal) throw std::runtime_error("release failed: " + r.message);
+      for (const auto& [name, tid] : r.tasks) {
+        const auto& t = *std::find_if(m.tasks.begin(), m.tasks.end(), [&](const auto& x) { return x.name == name; });
+        hulk::task_spec<2> spec;
+        spec.name = t.name;
+        spec.area = t.area;
+        spec.kind = t.kind;
+        spec.subtasks = t.subtasks;
+        if (w.add_task(spec, t.eta) != tid) throw std::runtime_error("task ids disagree");
+        hulk::capacity_vector req;
+        for (const auto& s : t.subtasks) req[s.action.index()] = std::max<std::uint16_t>(req[s.action.index()], static_cast<std::uint16_t>(s.required));
+        out.facts.tasks[tid] = {t.name, req};
+        ++out.tasks_total;
+      }
+      ++released;
+    }
+    const auto cmd = co.update(ex);
+    for (const auto& p : cmd.plans) w.set_plan(p.agent, p.entries);
+    if (released == out.missions.size() && co.all_missions_over()) break;
+    ex.last = w.step();
+    for (const auto& e : ex.last) {
+      out.world_events.push_back(e);
+      out.world_event_times.push_back(w.now());
+    }
+  }
+  out.end_time = w.now();
+  out.missions_total = out.missions.size();
+  for (const auto& [id, m] : co.missions()) out.missions_done += m.done < hulk::infinity;
+  out.tasks_done = co.statistics().tasks_finished;
+  out.stats = co.statistics();
+  out.trace = co.observer();
+  return out;
+}
+
+}  // namespace fleet_fixture
