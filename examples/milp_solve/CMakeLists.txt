@@ -9,7 +9,7 @@ add_test(NAME example_milp_solve_team_assignment
   COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0
     "-DEXPECT_STDOUT=^status: optimal\nobjective: 5\\.(7|70000000[0-9]*|6999999[0-9]*)\nnodes: [0-9]+\ntime_s: [0-9.e+-]+\n$"
     -P ${_expect} $<TARGET_FILE:milp_solve> ${_data}/team_assignment.mps)
-set_tests_properties(example_milp_solve_team_assignment PROPERTIES LABELS "example;main_example")
+set_tests_properties(example_milp_solve_team_assignment PROPERTIES LABELS "example")
 
 add_test(NAME example_milp_solve_time_limit
   COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_STDOUT=objective: 5\\.(7|70000000[0-9]*|6999999[0-9]*)\n"

@@ -1,5 +1,5 @@
 # Runs a program and checks its exit code (and optionally its output). Usage:
-#   cmake -DEXPECT_EXIT=<code> [-DEXPECT_STDOUT=<regex>] [-DEXPECT_STDERR=<regex>]
+#   cmake -DEXPECT_EXIT=<code, or a regex such as 0|1> [-DEXPECT_STDOUT=<regex>] [-DEXPECT_STDERR=<regex>]
 #         -P expect_exit.cmake <program> [args...]
 # ctest's WILL_FAIL cannot tell exit code 1 from 2, which milp_solve gives different meanings.
 set(_command)
@@ -21,7 +21,7 @@ if(NOT _command)
 endif()
 execute_process(COMMAND ${_command} RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
 message("${_out}${_err}")
-if(NOT _rc STREQUAL "${EXPECT_EXIT}")
+if(NOT _rc MATCHES "^(${EXPECT_EXIT})$")
   message(FATAL_ERROR "exit code ${_rc}, expected ${EXPECT_EXIT}")
 endif()
 if(DEFINED EXPECT_STDOUT AND NOT _out MATCHES "${EXPECT_STDOUT}")

@@ -5,8 +5,11 @@
 
 #include <Eigen/Core>
 
+#include <concepts>
+#include <cstdint>
 #include <span>
 #include <type_traits>
+#include <vector>
 
 namespace {
 namespace co = hulk::coordinate;
@@ -86,3 +89,45 @@ static_assert(adds<world2, robot>);
 static_assert(!adds<robot_world, hulk::basic_agent<2>>, "no robot can be made from it");
 static_assert(std::is_same_v<robot_world::buffers_type, sim::problem_buffers<2, robot>>);
 }  // namespace sim_concepts_test
+
+// The executor contract of sim/world.hpp, as a coordinator uses it (issue 9): what it writes
+// (tasks under its own ids, assignments, plans, steps) and what it reads (time, the last
+// step's events, agent states, local problems, activity accounting). Structural: the world
+// includes no fleet header.
+namespace sim_executor_test {
+namespace co = hulk::coordinate;
+namespace sim = hulk::sim;
+using world2 = sim::world<hulk::saturating_duration, 2>;
+
+template <class W>
+concept coordinated_world = requires(W& w, const W& cw, hulk::task_id t, hulk::agent_id a,
+                                     const hulk::task_spec<2>& spec, hulk::saturating_duration eta,
+                                     std::vector<co::plan_entry<2>> plan,
+                                     const co::coordination_result<2>& r,
+                                     std::span<const hulk::agent_id> team,
+                                     typename W::buffers_type& buf) {
+  { w.add_task(t, spec, eta) } -> std::same_as<hulk::task_id>;
+  { w.add_task(spec, eta) } -> std::same_as<hulk::task_id>;
+  w.assign(a, t);
+  { cw.assignment(a) } -> std::same_as<hulk::task_id>;
+  w.set_plan(a, plan);
+  w.apply(r);
+  w.schedule_random_failures(0.1, 300.0, std::uint64_t{1});
+  { w.step() } -> std::same_as<std::span<const sim::world_event>>;
+  { cw.events() } -> std::same_as<std::span<const sim::world_event>>;
+  { cw.now() } -> std::convertible_to<hulk::time_point>;
+  { cw.state(a) } -> std::same_as<typename W::problem_type::agent_type>;
+  { cw.view(t, team, buf, 0.0) } -> std::same_as<typename W::problem_type>;
+  { cw.task_done(t) } -> std::same_as<bool>;
+  { cw.activity_time() } -> std::same_as<const sim::activity_totals&>;
+  { cw.activity_sample() } -> std::same_as<sim::activity_snapshot>;
+  { cw.timeline() } -> std::same_as<std::span<const sim::activity_record>>;
+};
+
+static_assert(coordinated_world<world2>);
+static_assert(coordinated_world<sim_concepts_test::robot_world>);
+static_assert(!coordinated_world<int>);
+static_assert(std::is_aggregate_v<sim::activity_counts>);
+static_assert(std::is_aggregate_v<sim::activity_totals>);
+static_assert(sim::activity_kinds == 5 && sim::activity_slot(co::agent_activity::failed) == 4);
+}  // namespace sim_executor_test

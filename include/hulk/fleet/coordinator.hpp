@@ -173,6 +173,8 @@ class coordinator {
       }
     const std::vector<task_id> ids =
         graph_.add_mission(m.id, p, [&](std::size_t i) { return *by_name.at(p.task_name(i)); });
+    for (task_id t : ids)
+      if (graph_.payload(t).kind == task_kind::static_unknown) estimate_size_[t] = graph_.payload(t).subtasks.size();
     mission_record rec;
     rec.id = m.id;
     rec.formula = m.formula;
@@ -192,7 +194,10 @@ class coordinator {
       for (std::size_t i : g) group.push_back(ids[i]);
       tr.together.push_back(std::move(group));
     }
-    for (std::size_t i = 0; i < ids.size(); ++i) out.tasks.emplace_back(p.task_name(i), ids[i]);
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      out.tasks.emplace_back(p.task_name(i), ids[i]);
+      tr.names.push_back(p.task_name(i));
+    }
     out.before_pairs = p.before_pairs().size();
     out.together_groups = p.together_groups().size();
     emit(std::move(tr));
@@ -305,6 +310,7 @@ class coordinator {
     team_record& t = teams_.at(id);
     std::vector<coordinate::event> local;
     std::set<agent_id> mine(t.crew.begin(), t.crew.end());
+    bool detected = false;
     for (const auto& r : e.events()) {
       const coordinate::event& ev = r.event;
       const bool relevant = r.task.valid() ? r.task == t.current : (ev.agent.valid() && mine.count(ev.agent) != 0);
@@ -312,9 +318,11 @@ class coordinator {
       local.push_back(ev);
       if (ev.kind == coordinate::event_kind::subtask_done && ev.subtask.valid() && r.task == t.current)
         graph_.mark_subtask_done(t.current, ev.subtask);
+      detected = detected || (ev.kind == coordinate::event_kind::subtask_detected && r.task == t.current);
     }
     running& run = running_.at(id);
     const local_problem_type p = view_of(e, buf, t);
+    if (detected) refresh_estimate(t.current, p);
     const coordinate::coordination_result<Dim> res =
         std::visit([&](auto& s) { return s.update(p, std::span<const coordinate::event>(local)); }, run.strategy);
     absorb(t, res, out);
@@ -323,6 +331,19 @@ class coordinator {
     } else if (res.status == hulk::status::infeasible) {
       reopen_task(id, out);
     }
+  }
+
+  /// A task with hidden subtasks: the planner's picture becomes the subtasks detected so
+  /// far plus what is left of the release-time estimate (so that a reopened task is planned
+  /// with the requirements met so far).
+  void refresh_estimate(task_id task, const local_problem_type& p) {
+    task_type& payload = graph_.payload(task);
+    const std::size_t estimated = estimate_size_.count(task) != 0 ? estimate_size_.at(task) : payload.subtasks.size();
+    const auto guess = payload.subtasks.empty() ? subtask_spec<Dim>{} : payload.subtasks.back();
+    std::vector<subtask_spec<Dim>> known;
+    for (const auto& s : p.subtasks) known.push_back({s.required, s.action, s.location});
+    while (known.size() < estimated) known.push_back(guess);
+    payload.subtasks = std::move(known);
   }
 
   /// Forwards a strategy's answer: plans, timing, the expected end.
@@ -504,6 +525,7 @@ class coordinator {
     problem.first_new_team = next_team_;
     problem.nav = state_navigation<Nav, Dim, Data>(&nav_);
     if (stats_.replans == 0) why = trigger::initial;
+    if constexpr (requires { obs_.on_planning_problem(problem); }) obs_.on_planning_problem(problem);
     stopwatch watch;
     fleet_plan plan = planner_.plan(problem);
     const duration elapsed = watch.elapsed();
@@ -720,6 +742,7 @@ class coordinator {
   std::map<mission_id, mission_record> missions_{};
   std::map<mission_id, ltl::mission_automaton> automata_{};
   std::map<task_id, time_point> started_{};
+  std::map<task_id, std::size_t> estimate_size_{};  ///< Release-time estimate of hidden tasks
   std::optional<trigger> pending_{};
   bool idle_check_ = false;
   std::size_t planned_tasks_ = 0, done_since_plan_ = 0;

@@ -135,7 +135,7 @@ enum class trigger : std::uint8_t {
 /// One record of a run's trace (what a trace file holds as one JSON line).
 struct trace_record {
   enum class kind : std::uint8_t {
-    mission_released,  ///< mission, text (formula), tasks (the poset's), pairs, groups
+    mission_released,  ///< mission, text (formula), tasks (the poset's) and names, pairs, groups
     replan,            ///< trigger, status, duration, work
     team_formed,       ///< team, agents (members), tasks (sequence), existing
     task_started,      ///< task, team, agents (members at start), time = common start
@@ -153,6 +153,7 @@ struct trace_record {
   team_id team{};
   std::vector<agent_id> agents{};
   std::vector<task_id> tasks{};
+  std::vector<std::string> names{};                      ///< mission_released: the tasks' propositions
   std::vector<std::pair<task_id, task_id>> before{};    ///< mission_released: finish-before-start
   std::vector<std::vector<task_id>> together{};          ///< mission_released: start together
   std::string text{};

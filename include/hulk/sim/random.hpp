@@ -25,9 +25,10 @@ using random_engine = std::mt19937_64;
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
-/// Uniform in [lo, hi).
+/// Uniform in [lo, hi) (for lo < hi).
 [[nodiscard]] inline double uniform(random_engine& rng, double lo, double hi) {
-  return lo + (hi - lo) * uniform01(rng);
+  const double x = lo + (hi - lo) * uniform01(rng);
+  return x < hi ? x : std::nextafter(hi, lo);  // the product may round up to hi
 }
 
 /// Standard normal (Box-Muller; one of the pair is used).

@@ -4,8 +4,9 @@
 /// Sec. III-B): the strategy plans, the world steps, the strategy is told the step's events
 /// and may replan, until the strategy reports the task complete, reports `infeasible`
 /// (replanning trigger (III) of Sec. III-C, handed back to the caller), or time runs out.
-/// Records the events it passed on (the trace), the time-averaged T/W/X agent counts of the
-/// paper's Table I and the strategy's planning times.
+/// The subteam is assigned to the task first (`world::assign`), so that its agents sense for
+/// the task's hidden subtasks. Records the events it passed on (the trace), the time-averaged
+/// T/W/X agent counts of the paper's Table I and the strategy's planning times.
 
 #include <algorithm>
 #include <cstddef>
@@ -99,6 +100,7 @@ requires coordinate::CoordinationStrategy<Strategy, coordinate::local_problem<F,
   problem_buffers<Dim, Data> buf;
   std::vector<char> member(w.agents().size(), 0);
   for (agent_id a : subteam) member.at(a.index()) = 1;
+  for (agent_id a : subteam) w.assign(a, task);
 
   coordinate::coordination_result<Dim> answer =
       strategy.plan(w.view(task, subteam, buf, opt.not_before));

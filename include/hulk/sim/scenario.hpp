@@ -80,8 +80,12 @@ struct local_scenario {
   local_scenario sc;
   const double lo = opt.margin + opt.region_radius;
   sc.task.area.radius = opt.region_radius;
-  sc.task.area.center =
-      Eigen::Vector2d(uniform(rng, lo, opt.map_width - lo), uniform(rng, lo, opt.map_height - lo));
+  // Drawn one at a time: the order in which function arguments are evaluated is unspecified
+  // (g++ and clang++ differ), and a seed must give one scenario everywhere. y comes first, as
+  // g++ drew it when both were arguments, so that its scenarios stay what they were.
+  const double cy = uniform(rng, lo, opt.map_height - lo);
+  const double cx = uniform(rng, lo, opt.map_width - lo);
+  sc.task.area.center = Eigen::Vector2d(cx, cy);
   const double two_pi = 6.283185307179586;
   auto in_disc = [&] {
     const double ang = two_pi * uniform01(rng), r = opt.region_radius * std::sqrt(uniform01(rng));

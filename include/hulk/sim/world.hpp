@@ -1,10 +1,25 @@
 #pragma once
 /// @file
-/// A small headless world: agents with first-order dynamics following their local plans
-/// tau_i (paper, Sec. II-A), tasks (eq. 1) whose subtasks may be hidden (case 2) or move
-/// (case 3), sensing, subtask execution with the task's duration function, agent failures
-/// and a clock with a fixed step. It holds any number of agents and tasks so that the full
-/// simulator can build on it; `run_local` (runner.hpp) drives one subteam on one task.
+/// The headless world of the whole fleet: agents with first-order dynamics following their
+/// local plans tau_i (paper, Sec. II-A), each working for one task; tasks (eq. 1) whose
+/// subtasks may be hidden (case 2) or move (case 3); sensing by the subteam's own agents;
+/// subtask execution with the task's duration function; agent failures (scheduled, or drawn
+/// with probability alpha, Sec. V); activity accounting (Table I, Fig. 4); and a clock with a
+/// fixed step. `run_local` (runner.hpp) drives one subteam on one task; an online coordinator
+/// drives the whole fleet through the executor contract below.
+///
+/// Executor contract (structural: the world includes no coordinator header). A coordinator
+///  - writes: `add_task(id, spec, eta)` when a mission releases a task (the id is the
+///    coordinator's: ids may be sparse and come in any order), `assign(agent, task)` when
+///    subteams form, `set_plan` / `apply` with the local plans, and calls `step()`;
+///  - reads: `now()`, `events()` (the last step's events, also returned by `step()`),
+///    `state(agent)` (position, alive, activity, engaged subtask, and `free_at` / `free_pos`:
+///    when and where an executing agent will be free), `view(task, subteam, buf, not_before)`
+///    (the local problem of a subteam), `assignment(agent)`, `task_done(task)` and
+///    `known_done(task)`.
+/// Mission releases and failures are the caller's: it adds a mission's tasks when the mission
+/// is released, and schedules failures (`schedule_random_failures`). Metrics come from
+/// `activity_time()` (Table I's T/W/X agents) and `timeline()` (agent modes over time).
 ///
 /// Rules of one step (`step()`, from t to t + dt, in this order):
 ///  1. Failures due by t + dt happen: the agent stops for good. A started static subtask
@@ -23,8 +38,10 @@
 ///     When T is infinite the agent cannot get there: it stays where it is (counted as
 ///     waiting) and a `goal_unreachable` event reports it once. The goal of a subtask entry is
 ///     the subtask's location, the target's current position for a moving one.
-///  4. The clock advances. Hidden subtasks within `sensing_radius` of a live agent are
-///     detected.
+///  4. The clock advances. A hidden subtask is detected when a live agent assigned to its
+///     task (`assign`: the subteam's own agents sense for it, Sec. III-B case 2) is within
+///     `sensing_radius` of it; the event names the first such agent by id. Agents working
+///     for another task, or for none, detect nothing.
 ///  5. Started static subtasks whose duration has elapsed are done; their participants go on
 ///     with their next entries. Agents on a visit entry that are on its goal, with the entry's
 ///     time reached, go on.
@@ -34,12 +51,26 @@
 ///  7. A moving target is captured once at least n_j capable live agents whose current entry
 ///     serves it, with the entry's time reached, stay within `capture_radius` for
 ///     `capture_dwell` seconds (SCENARIO.md: 1 m, 1 s); while they do it is in progress, and it
-///     is interrupted when they no longer do.
+///     is interrupted when they no longer do. Targets are taken in id order, so agents that
+///     go on from a captured target may already count for a later one in the same step.
+///  8. Every agent's activity is updated (an agent_idle event when a plan has run out), and
+///     dt times the number of agents in each activity is added to `activity_time()`, overall
+///     and per agent type (its capability set); every `record_every` seconds the counts are
+///     appended to `timeline()` (and once, at the start of the first step). Each task with
+///     targets left reports a `targets_moved` event.
 /// Entry times are not-before times: agents travel ahead and wait, but no subtask starts, no
 /// capture counts and no visit completes before its entry's time (so subteams whose plans
 /// share a not-before start, Alg. 1's together groups, start at one step). Entries for
 /// subtasks that are done, or started without the agent, are skipped. An agent executing a
-/// started subtask finishes it before it follows a new plan.
+/// started subtask finishes it before it follows a new plan. Events of one step come in rule
+/// order, and within a rule in agent or subtask id order; those of rules 1 to 3 carry the
+/// step's start time t, the others t + dt.
+///
+/// Cost: a step is linear in agents and subtasks, never in their product (bench/sim). Sensing
+/// looks at the hidden subtasks of the task each agent works for (bucketed per task: a region
+/// holds tens of subtasks, too few for a spatial tree to pay); starts and captures are driven
+/// from the agents' current entries (each subtask knows the live agents whose current entry
+/// serves it); running static subtasks are listed apart.
 ///
 /// `Data` is the user's agent type (void: none): the world keeps the object `add_agent` was
 /// given, and the local problems it hands out point at it (`agent_state::data`), so
@@ -52,9 +83,11 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -63,97 +96,18 @@
 #include "hulk/coordinate/types.hpp"
 #include "hulk/core/action.hpp"
 #include "hulk/core/agent.hpp"
+#include "hulk/core/assert.hpp"
 #include "hulk/core/error.hpp"
 #include "hulk/core/ids.hpp"
 #include "hulk/core/units.hpp"
+#include "hulk/sim/activity.hpp"
 #include "hulk/sim/random.hpp"
+#include "hulk/sim/world_types.hpp"
 #include "hulk/task/duration.hpp"
 #include "hulk/task/navigation.hpp"
 #include "hulk/task/task_spec.hpp"
 
 namespace hulk::sim {
-
-/// Knobs of the world (SCENARIO.md defaults).
-struct world_options {
-  duration dt = 0.1;                  ///< s, fixed step
-  double sensing_radius = 2.0;        ///< m: hidden subtasks are detected within it
-  double capture_radius = 1.0;        ///< m
-  duration capture_dwell = 1.0;       ///< s a capture must be held
-  double target_speed = 0.5;          ///< m/s of moving targets
-  double target_heading_noise = 1.0;  ///< rad / sqrt(s) of the targets' random walk
-  double arrival_tolerance = 1e-6;    ///< m: an agent this close to its goal is on it
-  double time_tolerance = 1e-9;       ///< s: times this close are equal
-  std::uint64_t seed = 1;             ///< Of the targets' random walk
-};
-
-/// A world event: a coordination event and the task it concerns (invalid for agent events).
-struct world_event {
-  coordinate::event event{};
-  task_id task{};
-};
-
-template <int Dim = 2>
-struct world_agent {
-  using vector = Eigen::Matrix<double, Dim, 1>;
-  agent_id id{};
-  vector pos = basic_agent<Dim>::zero();
-  double speed = 1.5;
-  capability_set caps{};
-  bool alive = true;
-  time_point fails_at = infinity;
-  std::vector<coordinate::plan_entry<Dim>> plan{};
-  std::size_t cursor = 0;  ///< Current entry
-  subtask_id engaged{};    ///< Started static subtask it executes
-  coordinate::agent_activity activity = coordinate::agent_activity::idle;
-  bool idle_reported = true;  ///< An agent_idle event was sent since the plan ran out
-  // The current leg of rule 3: from where, to where, since when, and for how long.
-  bool leg_open = false;
-  vector leg_from = basic_agent<Dim>::zero();
-  vector leg_to = basic_agent<Dim>::zero();
-  time_point leg_start = 0.0;
-  duration leg_time = infinity;  ///< T_nav of the leg; infinity: it cannot get there
-
-  [[nodiscard]] const coordinate::plan_entry<Dim>* current() const noexcept {
-    return cursor < plan.size() ? &plan[cursor] : nullptr;
-  }
-};
-
-template <int Dim = 2>
-struct world_subtask {
-  using vector = Eigen::Matrix<double, Dim, 1>;
-  subtask_id id{};
-  task_id task{};
-  std::size_t required = 1;
-  action_id action{};
-  vector location = basic_agent<Dim>::zero();
-  vector heading = basic_agent<Dim>::zero();  ///< Unit heading of a moving target
-  bool moving = false;
-  bool hidden = false;
-  coordinate::subtask_phase phase = coordinate::subtask_phase::pending;
-  time_point detected_at = infinity;
-  time_point started_at = infinity;
-  time_point expected_end = infinity;
-  time_point done_at = infinity;
-  std::vector<std::size_t> participants{};  ///< Agent indices
-};
-
-template <DurationFunction F, int Dim = 2>
-struct world_task {
-  task_id id{};
-  std::string name{};
-  region<Dim> area{};
-  task_kind kind = task_kind::static_known;
-  F eta{};
-  std::vector<std::size_t> subtasks{};  ///< All, by world index
-  std::vector<std::size_t> known{};     ///< Known ones, in detection order
-};
-
-/// Storage for the views `world::view` returns.
-template <int Dim = 2, class Data = void>
-struct problem_buffers {
-  std::vector<coordinate::agent_state<Dim, Data>> agents{};
-  std::vector<coordinate::subtask_state<Dim>> subtasks{};
-};
 
 /// The world, for duration functions `F`, positions of dimension `Dim`, the navigation model
 /// `Nav` that moves the agents (rule 3) and that the local problems carry, and the user's agent
@@ -172,6 +126,8 @@ class world {
   explicit world(world_options options = {}, Nav nav = Nav{})
       : opt_(options), nav_(std::move(nav)), rng_(options.seed) {
     if (!(opt_.dt > 0.0)) throw invalid_argument("world: the time step dt must be > 0");
+    if (!(opt_.record_every >= 0.0))
+      throw invalid_argument("world: record_every must be >= 0 (0: no timeline)");
   }
 
   /// Adds an agent at `pos`; ids are dense in the order of addition. Only for a world that
@@ -197,17 +153,19 @@ class world {
     }
   }
 
-  /// Adds a task. Its kind decides how its subtasks behave: `static_unknown` subtasks are
-  /// hidden until detected, `dynamic_known` ones are moving targets (starting at their
-  /// locations), `static_known` ones are known and fixed. Throws `hulk::invalid_argument`
-  /// for a subtask outside the region or with n_j = 0.
-  task_id add_task(const task_spec<Dim>& spec, F eta) {
-    // Designated initialisation: F need not be default-constructible.
-    world_task<F, Dim> t{.id = task_id{tasks_.size()},
-                         .name = spec.name,
-                         .area = spec.area,
-                         .kind = spec.kind,
-                         .eta = std::move(eta)};
+  /// Adds a task under the caller's id (the coordinator's task graph is the one authority on
+  /// task ids: they may be sparse and come in any order). Its kind decides how its subtasks
+  /// behave: `static_unknown` subtasks are hidden until detected, `dynamic_known` ones are
+  /// moving targets (starting at their locations), `static_known` ones are known and fixed.
+  /// Subtask ids are the world's, dense in the order of addition. Throws
+  /// `hulk::invalid_argument` for an invalid or repeated id, a subtask outside the region or
+  /// with n_j = 0 (and then adds nothing).
+  task_id add_task(task_id id, const task_spec<Dim>& spec, F eta) {
+    if (!id.valid())
+      throw invalid_argument("world::add_task: task '" + spec.name + "' has an invalid id");
+    if (slot_.contains(id))
+      throw invalid_argument("world::add_task: task " + std::to_string(id.value()) + " ('" +
+                             spec.name + "') exists already");
     for (std::size_t j = 0; j < spec.subtasks.size(); ++j) {
       const auto& s = spec.subtasks[j];
       if (s.required == 0)
@@ -216,43 +174,92 @@ class world {
       if ((s.location - spec.area.center).norm() > spec.area.radius + opt_.arrival_tolerance)
         throw invalid_argument("world::add_task: subtask " + std::to_string(j) + " of task '" +
                                spec.name + "' lies outside the task's region");
+    }
+    const std::size_t slot = tasks_.size();
+    // Designated initialisation: F need not be default-constructible.
+    world_task<F, Dim> t{
+        .id = id, .name = spec.name, .area = spec.area, .kind = spec.kind, .eta = std::move(eta)};
+    task_index x;
+    for (const auto& s : spec.subtasks) {
+      const std::size_t k = subtasks_.size();
       world_subtask<Dim> w;
-      w.id = subtask_id{subtasks_.size()};
-      w.task = t.id;
+      w.id = subtask_id{k};
+      w.task = id;
       w.required = s.required;
       w.action = s.action;
       w.location = s.location;
       w.moving = spec.kind == task_kind::dynamic_known;
       w.hidden = spec.kind == task_kind::static_unknown;
-      if (w.moving) w.heading = random_unit(s.location.size());
-      if (!w.hidden) {
-        w.detected_at = now_;
-        t.known.push_back(subtasks_.size());
+      if (w.moving) {
+        w.heading = random_unit(s.location.size());
+        moving_.push_back(k);
+        ++x.moving_left;
       }
-      t.subtasks.push_back(subtasks_.size());
+      if (w.hidden) {
+        x.hidden.push_back(k);
+      } else {
+        w.detected_at = now_;
+        t.known.push_back(k);
+      }
+      t.subtasks.push_back(k);
       subtasks_.push_back(std::move(w));
+      task_slot_of_.push_back(slot);
+      servers_.emplace_back();
     }
     tasks_.push_back(std::move(t));
-    return tasks_.back().id;
+    index_.push_back(std::move(x));
+    slot_.emplace(id, slot);
+    next_task_id_ = std::max(next_task_id_, std::uint64_t{id.value()} + 1);
+    return id;
+  }
+  /// Adds a task under the next unused id (one past the largest id so far; 0 first).
+  task_id add_task(const task_spec<Dim>& spec, F eta) {
+    return add_task(allocate_task_id(), spec, std::move(eta));
   }
 
-  /// Adds any `Task` (read through `task_traits`), with the same rules.
+  /// Adds any `Task` (read through `task_traits`) under the caller's id, with the same rules.
+  template <Task T>
+  requires(!std::is_same_v<T, task_spec<Dim>>) task_id add_task(task_id id, const T& task, F eta) {
+    return add_task(id, spec_of(task), std::move(eta));
+  }
+  /// Adds any `Task` under the next unused id.
   template <Task T>
   requires(!std::is_same_v<T, task_spec<Dim>>) task_id add_task(const T& task, F eta) {
-    task_spec<Dim> spec;
-    spec.area.center = vector(task_traits<T>::center(task));
-    spec.area.radius = task_traits<T>::radius(task);
-    spec.kind = task_traits<T>::kind(task);
-    task_traits<T>::for_each_subtask(
-        task, [&](std::size_t required, std::size_t action, const auto& location) {
-          spec.subtasks.push_back(
-              {.required = required, .action = action_id{action}, .location = vector(location)});
-        });
-    return add_task(spec, std::move(eta));
+    return add_task(allocate_task_id(), spec_of(task), std::move(eta));
   }
+
+  /// The agent works for `task` from now on (an invalid id: for none): it senses for that
+  /// task's hidden subtasks (rule 4). Throws `hulk::invalid_argument` for an unknown agent or
+  /// task.
+  void assign(agent_id agent, task_id task) {
+    world_agent<Dim>& a = at(agent);
+    const std::size_t to = task.valid() ? slot_of(task, "world::assign") : no_slot;
+    if (a.task.valid())
+      erase_sorted(index_[slot_of(a.task, "world::assign")].members, agent.index());
+    a.task = task.valid() ? task : task_id{};
+    if (to != no_slot) insert_sorted(index_[to].members, agent.index());
+  }
+  /// The task the agent works for (invalid: none).
+  [[nodiscard]] task_id assignment(agent_id agent) const { return agent_at(agent).task; }
 
   /// The agent stops for good at `time` (SCENARIO.md: failures).
   void schedule_failure(agent_id agent, time_point time) { at(agent).fails_at = time; }
+  /// SCENARIO.md's failures: each agent added so far fails with probability `alpha`, at a time
+  /// uniform in [0, window) (absolute), drawn in agent-id order with `draw_failures`
+  /// (random.hpp), so a seed gives the same failures on every platform. An agent drawn to
+  /// fail gets that time as by `schedule_failure`; the others keep theirs. Throws
+  /// `hulk::invalid_argument` for alpha outside [0, 1] or a window that is not positive and
+  /// finite.
+  void schedule_random_failures(double alpha, duration window, std::uint64_t seed) {
+    if (!(alpha >= 0.0 && alpha <= 1.0))
+      throw invalid_argument("world::schedule_random_failures: alpha = " + std::to_string(alpha) +
+                             " is not a probability");
+    if (!(window > 0.0 && window < infinity))
+      throw invalid_argument("world::schedule_random_failures: the window " +
+                             std::to_string(window) + " s must be positive and finite");
+    for (const failure& f : draw_failures(agents_.size(), alpha, window, seed))
+      agents_[f.agent].fails_at = f.time;
+  }
 
   /// Replaces the agent's plan (an executing agent finishes its subtask first).
   void set_plan(agent_id agent, std::vector<coordinate::plan_entry<Dim>> entries) {
@@ -263,12 +270,15 @@ class world {
                                std::to_string(agent.value()) + " names subtask " +
                                std::to_string(e.subtask.value()) + ", which does not exist");
     if (!a.alive) return;
+    const std::size_t i = agent.index();
+    unserve(i);
     a.plan = std::move(entries);
     a.cursor = 0;
     a.leg_open = false;
-    skip_stale(agent.index());
+    skip_stale_entries(i);
+    serve(i);
     a.idle_reported = a.current() == nullptr;
-    a.activity = activity_of(agent.index());
+    a.activity = activity_of(i);
   }
   /// Applies the plans of a strategy's answer when it replanned.
   void apply(const coordinate::coordination_result<Dim>& r) {
@@ -276,9 +286,11 @@ class world {
     for (const auto& pl : r.plans) set_plan(pl.agent, pl.entries);
   }
 
-  /// Advances the world by one step (see the file comment) and returns its events.
+  /// Advances the world by one step (see the file comment) and returns its events (the span
+  /// `events()` returns until the next step).
   std::span<const world_event> step() {
     events_.clear();
+    if (opt_.record_every > 0.0 && steps_ == 0) record();
     // The clock counts steps, so that times do not drift by accumulated rounding.
     const time_point t1 = static_cast<double>(steps_ + 1) * opt_.dt;
     fail_agents(t1);
@@ -291,22 +303,14 @@ class world {
     reach_visits();
     start_static();
     capture_targets();
-    for (std::size_t i = 0; i < agents_.size(); ++i) {
-      agents_[i].activity = activity_of(i);
-      if (agents_[i].alive && agents_[i].current() == nullptr && !agents_[i].idle_reported &&
-          !agents_[i].engaged.valid()) {
-        agents_[i].idle_reported = true;
-        emit(coordinate::event_kind::agent_idle, agents_[i].id, subtask_id{}, task_id{});
-      }
-    }
-    for (const auto& t : tasks_)
-      for (std::size_t s : t.subtasks)
-        if (subtasks_[s].moving && subtasks_[s].phase != coordinate::subtask_phase::done) {
-          emit(coordinate::event_kind::targets_moved, agent_id{}, subtask_id{}, t.id);
-          break;
-        }
+    update_activities();
+    for (std::size_t slot = 0; slot < tasks_.size(); ++slot)
+      if (index_[slot].moving_left > 0)
+        emit(coordinate::event_kind::targets_moved, agent_id{}, subtask_id{}, tasks_[slot].id);
     return events_;
   }
+  /// The events of the last step (empty before the first).
+  [[nodiscard]] std::span<const world_event> events() const noexcept { return events_; }
 
   /// The local problem of `subteam` on `task` at the current time, stored in `buf`, with the
   /// world's navigation model and the given not-before start (the runner passes
@@ -348,7 +352,9 @@ class world {
     return p;
   }
 
-  /// The agent as a strategy sees it now (as in `view`).
+  /// The agent as a strategy sees it now (as in `view`): position, speed, capabilities, alive,
+  /// activity, the static subtask it executes (`engaged`) and when and where it will be free
+  /// of it (`free_at`, `free_pos`: now and here when it executes nothing).
   [[nodiscard]] coordinate::agent_state<Dim, Data> state(agent_id id) const {
     if (id.index() >= agents_.size())
       throw invalid_argument("world::state: agent " + std::to_string(id.value()) +
@@ -362,17 +368,38 @@ class world {
   }
   [[nodiscard]] const Nav& navigation() const noexcept { return nav_; }
 
+  /// Agent-seconds in each activity accumulated over the steps so far (rule 8), overall and
+  /// per agent type; `average(a)` gives Table I's time-averaged counts.
+  [[nodiscard]] const activity_totals& activity_time() const noexcept { return totals_; }
+  /// The number of agents in each activity now, overall and per agent type.
+  [[nodiscard]] activity_snapshot activity_sample() const {
+    activity_snapshot s;
+    s.time = now_;
+    for (capability_set caps : types_) s.by_type.push_back({.caps = caps, .counts = {}});
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+      const std::size_t k = activity_slot(agents_[i].activity);
+      ++s.overall.agents[k];
+      ++s.by_type[type_of_[i]].counts.agents[k];
+    }
+    return s;
+  }
+  /// The counts recorded every `record_every` seconds (rule 8), in time order.
+  [[nodiscard]] std::span<const activity_record> timeline() const noexcept { return timeline_; }
+
   [[nodiscard]] time_point now() const noexcept { return now_; }
   [[nodiscard]] std::size_t steps() const noexcept { return steps_; }
   [[nodiscard]] const world_options& options() const noexcept { return opt_; }
   [[nodiscard]] std::span<const world_agent<Dim>> agents() const noexcept { return agents_; }
   [[nodiscard]] std::span<const world_subtask<Dim>> subtasks() const noexcept { return subtasks_; }
+  /// Every task, in the order they were added.
   [[nodiscard]] std::span<const world_task<F, Dim>> tasks() const noexcept { return tasks_; }
-  [[nodiscard]] const world_agent<Dim>& agent(agent_id id) const { return agents_.at(id.index()); }
+  [[nodiscard]] const world_agent<Dim>& agent(agent_id id) const { return agent_at(id); }
   [[nodiscard]] const world_subtask<Dim>& subtask(subtask_id id) const {
     return subtasks_.at(id.index());
   }
   [[nodiscard]] const world_task<F, Dim>& task(task_id id) const { return task_at(id); }
+  /// True when a task with this id was added.
+  [[nodiscard]] bool has_task(task_id id) const { return slot_.contains(id); }
   /// Ground truth: every subtask of the task (hidden ones included) is done.
   [[nodiscard]] bool task_done(task_id id) const {
     const auto& t = task_at(id);
@@ -392,6 +419,24 @@ class world {
   using phase = coordinate::subtask_phase;
   struct no_data {};
   using stored_data = std::conditional_t<std::is_void_v<Data>, no_data, Data>;
+  static constexpr std::size_t no_slot = std::numeric_limits<std::size_t>::max();
+  // What the world keeps per task, beside `world_task`, to stay off agents x subtasks loops.
+  struct task_index {
+    std::vector<std::size_t> members{};  ///< Agents assigned to it, by index, ascending
+    std::vector<std::size_t> hidden{};   ///< Its undetected subtasks, by index, ascending
+    std::size_t moving_left = 0;         ///< Its moving targets not yet captured
+  };
+
+  static void insert_sorted(std::vector<std::size_t>& v, std::size_t x) {
+    const auto it = std::lower_bound(v.begin(), v.end(), x);
+    HULK_ASSERT(it == v.end() || *it != x, "an index is listed once");
+    v.insert(it, x);
+  }
+  static void erase_sorted(std::vector<std::size_t>& v, std::size_t x) {
+    const auto it = std::lower_bound(v.begin(), v.end(), x);
+    HULK_ASSERT(it != v.end() && *it == x, "the index is listed");
+    v.erase(it);
+  }
 
   agent_id add(const vector& pos, double speed, capability_set caps, stored_data data) {
     if (!(speed > 0.0))
@@ -404,7 +449,33 @@ class world {
     a.caps = caps;
     agents_.push_back(std::move(a));
     data_.push_back(std::move(data));
+    const auto type = std::find(types_.begin(), types_.end(), caps);
+    type_of_.push_back(static_cast<std::size_t>(type - types_.begin()));
+    if (type == types_.end()) {
+      types_.push_back(caps);
+      totals_.by_type.push_back({.caps = caps, .seconds = {}});
+      type_counts_.emplace_back();
+    }
     return agents_.back().id;
+  }
+  task_id allocate_task_id() const {
+    if (next_task_id_ >= task_id::invalid().value())
+      throw invalid_argument("world::add_task: no task id is left after " +
+                             std::to_string(next_task_id_ - 1));
+    return task_id{next_task_id_};
+  }
+  template <Task T>
+  [[nodiscard]] task_spec<Dim> spec_of(const T& task) const {
+    task_spec<Dim> spec;
+    spec.area.center = vector(task_traits<T>::center(task));
+    spec.area.radius = task_traits<T>::radius(task);
+    spec.kind = task_traits<T>::kind(task);
+    task_traits<T>::for_each_subtask(
+        task, [&](std::size_t required, std::size_t action, const auto& location) {
+          spec.subtasks.push_back(
+              {.required = required, .action = action_id{action}, .location = vector(location)});
+        });
+    return spec;
   }
   [[nodiscard]] coordinate::agent_state<Dim, Data> state_of(std::size_t i) const {
     const world_agent<Dim>& a = agents_[i];
@@ -428,17 +499,23 @@ class world {
   }
 
   world_agent<Dim>& at(agent_id id) {
+    return const_cast<world_agent<Dim>&>(std::as_const(*this).agent_at(id));
+  }
+  const world_agent<Dim>& agent_at(agent_id id) const {
     if (id.index() >= agents_.size())
       throw invalid_argument("world: agent " + std::to_string(id.value()) + " does not exist (" +
                              std::to_string(agents_.size()) + " agents)");
     return agents_[id.index()];
   }
-  const world_task<F, Dim>& task_at(task_id id) const {
-    if (id.index() >= tasks_.size())
-      throw invalid_argument("world: task " + std::to_string(id.value()) + " does not exist (" +
-                             std::to_string(tasks_.size()) + " tasks)");
-    return tasks_[id.index()];
+  std::size_t slot_of(task_id id, const char* who) const {
+    const auto it = slot_.find(id);
+    if (it == slot_.end())
+      throw invalid_argument(std::string(who) + ": task " +
+                             (id.valid() ? std::to_string(id.value()) : std::string("(invalid)")) +
+                             " does not exist (" + std::to_string(tasks_.size()) + " tasks)");
+    return it->second;
   }
+  const world_task<F, Dim>& task_at(task_id id) const { return tasks_[slot_of(id, "world")]; }
   void emit(coordinate::event_kind k, agent_id a, subtask_id s, task_id t) {
     events_.push_back({{.kind = k, .time = now_, .agent = a, .subtask = s}, t});
   }
@@ -455,8 +532,22 @@ class world {
   [[nodiscard]] bool is_participant(const world_subtask<Dim>& s, std::size_t i) const {
     return std::find(s.participants.begin(), s.participants.end(), i) != s.participants.end();
   }
-  // Moves the cursor past entries that can no longer be served by agent i.
-  void skip_stale(std::size_t i) {
+
+  // servers_[k] lists the live agents whose current entry serves subtask k. Every change of
+  // an agent's current entry goes through unserve (before) and serve (after).
+  void unserve(std::size_t i) {
+    const auto* e = agents_[i].current();
+    if (agents_[i].alive && e != nullptr && !e->is_visit())
+      erase_sorted(servers_[e->subtask.index()], i);
+  }
+  void serve(std::size_t i) {
+    const auto* e = agents_[i].current();
+    if (agents_[i].alive && e != nullptr && !e->is_visit())
+      insert_sorted(servers_[e->subtask.index()], i);
+  }
+  // Moves the cursor past entries that can no longer be served by agent i (the caller keeps
+  // servers_).
+  void skip_stale_entries(std::size_t i) {
     world_agent<Dim>& a = agents_[i];
     while (a.cursor < a.plan.size()) {
       const auto& e = a.plan[a.cursor];
@@ -469,10 +560,17 @@ class world {
       a.leg_open = false;
     }
   }
+  void skip_stale(std::size_t i) {
+    unserve(i);
+    skip_stale_entries(i);
+    serve(i);
+  }
   void advance(std::size_t i) {
+    unserve(i);
     ++agents_[i].cursor;
     agents_[i].leg_open = false;
-    skip_stale(i);
+    skip_stale_entries(i);
+    serve(i);
   }
   [[nodiscard]] bool time_reached(const coordinate::plan_entry<Dim>& e) const noexcept {
     return e.time <= now_ + opt_.time_tolerance;
@@ -482,10 +580,12 @@ class world {
     return subtasks_[e.subtask.index()].location;
   }
 
+  // Rule 1.
   void fail_agents(time_point t1) {
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       world_agent<Dim>& a = agents_[i];
       if (!a.alive || a.fails_at > t1 + opt_.time_tolerance) continue;
+      unserve(i);
       a.alive = false;
       a.activity = coordinate::agent_activity::failed;
       emit(coordinate::event_kind::agent_failed, a.id, subtask_id{}, task_id{});
@@ -504,14 +604,16 @@ class world {
     s.phase = phase::pending;
     s.started_at = infinity;
     s.expected_end = infinity;
+    erase_sorted(running_, s.id.index());
     emit(coordinate::event_kind::subtask_interrupted, agent_id{}, s.id, s.task);
   }
+  // Rule 2.
   void move_targets() {
     const double step = opt_.target_speed * opt_.dt;
     const double noise = opt_.target_heading_noise * std::sqrt(opt_.dt);
-    for (world_subtask<Dim>& s : subtasks_) {
-      if (!s.moving || s.phase == phase::done) continue;
-      const region<Dim>& area = tasks_[s.task.index()].area;
+    for (std::size_t k : moving_) {
+      world_subtask<Dim>& s = subtasks_[k];
+      const region<Dim>& area = tasks_[task_slot_of_[k]].area;
       vector h = s.heading;
       for (Eigen::Index d = 0; d < h.size(); ++d) h[d] += noise * standard_normal(rng_);
       const double n = h.norm();
@@ -536,6 +638,7 @@ class world {
       s.heading = h;
     }
   }
+  // Rule 3.
   void move_agents(time_point t1) {
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       world_agent<Dim>& a = agents_[i];
@@ -567,23 +670,38 @@ class world {
     if (!(a.leg_time < infinity) && !was_stuck)
       emit(coordinate::event_kind::goal_unreachable, a.id, a.current()->subtask, task_id{});
   }
+  // Rule 4: per task, its undetected subtasks against its own live agents. Tasks are kept in
+  // the order they were added and their subtasks are consecutive, so detections come in
+  // subtask id order.
   void detect() {
-    for (world_subtask<Dim>& s : subtasks_) {
-      if (!s.hidden) continue;
-      for (const world_agent<Dim>& a : agents_)
-        if (a.alive && (a.pos - s.location).norm() <= opt_.sensing_radius) {
+    for (std::size_t slot = 0; slot < tasks_.size(); ++slot) {
+      task_index& x = index_[slot];
+      if (x.hidden.empty() || x.members.empty()) continue;
+      bool any = false;
+      for (std::size_t k : x.hidden) {
+        world_subtask<Dim>& s = subtasks_[k];
+        for (std::size_t i : x.members) {
+          const world_agent<Dim>& a = agents_[i];
+          if (!a.alive || (a.pos - s.location).norm() > opt_.sensing_radius) continue;
           s.hidden = false;
           s.detected_at = now_;
-          tasks_[s.task.index()].known.push_back(s.id.index());
+          tasks_[slot].known.push_back(k);
           emit(coordinate::event_kind::subtask_detected, a.id, s.id, s.task);
+          any = true;
           break;
         }
+      }
+      if (any) std::erase_if(x.hidden, [&](std::size_t k) { return !subtasks_[k].hidden; });
     }
   }
+  // Rule 5, static subtasks.
   void finish_static() {
-    for (world_subtask<Dim>& s : subtasks_) {
-      if (s.moving || s.phase != phase::in_progress) continue;
-      if (s.expected_end > now_ + opt_.time_tolerance) continue;
+    due_.clear();
+    for (std::size_t k : running_)
+      if (subtasks_[k].expected_end <= now_ + opt_.time_tolerance) due_.push_back(k);
+    for (std::size_t k : due_) {
+      world_subtask<Dim>& s = subtasks_[k];
+      erase_sorted(running_, k);
       s.phase = phase::done;
       s.done_at = now_;
       emit(coordinate::event_kind::subtask_done, agent_id{}, s.id, s.task);
@@ -600,6 +718,7 @@ class world {
       }
     }
   }
+  // Rule 5, visits.
   void reach_visits() {
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       world_agent<Dim>& a = agents_[i];
@@ -611,63 +730,74 @@ class world {
       advance(i);
     }
   }
+  // Rule 6: the candidates are the subtasks named by free live agents' current entries.
   void start_static() {
-    for (world_subtask<Dim>& s : subtasks_) {
-      if (s.moving || s.hidden || s.phase != phase::pending) continue;
-      std::vector<std::size_t> ready;
-      bool all_there = true, any = false;
-      for (std::size_t i = 0; i < agents_.size(); ++i) {
+    candidates_.clear();
+    for (const world_agent<Dim>& a : agents_) {
+      if (!a.alive || a.engaged.valid()) continue;
+      const auto* e = a.current();
+      if (e == nullptr || e->is_visit()) continue;
+      const world_subtask<Dim>& s = subtasks_[e->subtask.index()];
+      if (!s.moving && !s.hidden && s.phase == phase::pending)
+        candidates_.push_back(e->subtask.index());
+    }
+    std::sort(candidates_.begin(), candidates_.end());
+    candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
+    for (std::size_t k : candidates_) {
+      world_subtask<Dim>& s = subtasks_[k];
+      ready_.clear();
+      bool all_there = true;
+      for (std::size_t i : servers_[k]) {
         const world_agent<Dim>& a = agents_[i];
-        if (!a.alive || a.engaged.valid()) continue;
-        const auto* e = a.current();
-        if (e == nullptr || e->subtask != s.id) continue;
-        any = true;
+        if (a.engaged.valid()) continue;
         const bool there =
-            (a.pos - s.location).norm() <= opt_.arrival_tolerance && time_reached(*e);
+            (a.pos - s.location).norm() <= opt_.arrival_tolerance && time_reached(*a.current());
         if (!there)
           all_there = false;
         else if (a.caps.contains(s.action))
-          ready.push_back(i);
+          ready_.push_back(i);
       }
-      if (!any || !all_there || ready.size() < s.required) continue;
-      const auto& t = tasks_[s.task.index()];
-      const duration length = t.eta(s.required, action_index(s.action), ready.size());
+      if (!all_there || ready_.size() < s.required) continue;
+      const auto& t = tasks_[task_slot_of_[k]];
+      const duration length = t.eta(s.required, action_index(s.action), ready_.size());
       s.phase = phase::in_progress;
       s.started_at = now_;
       s.expected_end = now_ + length;
-      s.participants = ready;
-      for (std::size_t i : ready) agents_[i].engaged = s.id;
+      s.participants = ready_;
+      insert_sorted(running_, k);
+      for (std::size_t i : ready_) agents_[i].engaged = s.id;
       emit(coordinate::event_kind::subtask_started, agent_id{}, s.id, s.task);
     }
   }
+  // Rule 7: every target not yet captured, in id order, with the agents serving it.
   void capture_targets() {
-    for (world_subtask<Dim>& s : subtasks_) {
-      if (!s.moving || s.phase == phase::done) continue;
-      std::vector<std::size_t> near;
-      for (std::size_t i = 0; i < agents_.size(); ++i) {
+    bool any_done = false;
+    for (std::size_t k : moving_) {
+      world_subtask<Dim>& s = subtasks_[k];
+      if (servers_[k].empty() && s.phase != phase::in_progress) continue;
+      ready_.clear();
+      for (std::size_t i : servers_[k]) {
         const world_agent<Dim>& a = agents_[i];
-        if (!a.alive || !a.caps.contains(s.action)) continue;
-        const auto* e = a.current();
-        if (e == nullptr || e->subtask != s.id || !time_reached(*e)) continue;
-        if ((a.pos - s.location).norm() <= opt_.capture_radius) near.push_back(i);
+        if (!a.caps.contains(s.action) || !time_reached(*a.current())) continue;
+        if ((a.pos - s.location).norm() <= opt_.capture_radius) ready_.push_back(i);
       }
-      if (near.size() >= s.required) {
+      if (ready_.size() >= s.required) {
         if (s.phase == phase::pending) {
           s.phase = phase::in_progress;
           s.started_at = now_;
           s.expected_end = now_ + opt_.capture_dwell;
           emit(coordinate::event_kind::subtask_started, agent_id{}, s.id, s.task);
         }
-        s.participants = near;
+        s.participants = ready_;
         if (now_ + opt_.time_tolerance >= s.started_at + opt_.capture_dwell) {
           s.phase = phase::done;
           s.done_at = now_;
           s.participants.clear();
+          --index_[task_slot_of_[k]].moving_left;
+          any_done = true;
           emit(coordinate::event_kind::subtask_done, agent_id{}, s.id, s.task);
-          for (std::size_t i = 0; i < agents_.size(); ++i) {
-            const auto* e = agents_[i].current();
-            if (agents_[i].alive && e != nullptr && e->subtask == s.id) advance(i);
-          }
+          const std::vector<std::size_t> team = servers_[k];
+          for (std::size_t i : team) advance(i);
         }
       } else if (s.phase == phase::in_progress) {
         s.participants.clear();
@@ -677,6 +807,45 @@ class world {
         emit(coordinate::event_kind::subtask_interrupted, agent_id{}, s.id, s.task);
       }
     }
+    if (any_done)
+      std::erase_if(moving_, [&](std::size_t k) { return subtasks_[k].phase == phase::done; });
+  }
+  // Rule 8.
+  void update_activities() {
+    activity_counts overall{};
+    for (activity_counts& c : type_counts_) c = {};
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+      world_agent<Dim>& a = agents_[i];
+      a.activity = activity_of(i);
+      if (a.alive && a.current() == nullptr && !a.idle_reported && !a.engaged.valid()) {
+        a.idle_reported = true;
+        emit(coordinate::event_kind::agent_idle, a.id, subtask_id{}, task_id{});
+      }
+      const std::size_t k = activity_slot(a.activity);
+      ++overall.agents[k];
+      ++type_counts_[type_of_[i]].agents[k];
+    }
+    totals_.elapsed = now_;
+    for (std::size_t k = 0; k < activity_kinds; ++k) {
+      totals_.overall.agent_seconds[k] += opt_.dt * static_cast<double>(overall.agents[k]);
+      for (std::size_t t = 0; t < types_.size(); ++t)
+        totals_.by_type[t].seconds.agent_seconds[k] +=
+            opt_.dt * static_cast<double>(type_counts_[t].agents[k]);
+    }
+    if (opt_.record_every > 0.0 &&
+        now_ + opt_.time_tolerance >=
+            static_cast<double>(records_passed_ + 1) * opt_.record_every) {
+      timeline_.push_back({.time = now_, .counts = overall});
+      while (now_ + opt_.time_tolerance >=
+             static_cast<double>(records_passed_ + 1) * opt_.record_every)
+        ++records_passed_;
+    }
+  }
+  // The record taken before the first step.
+  void record() {
+    activity_record r{.time = now_, .counts = {}};
+    for (const world_agent<Dim>& a : agents_) ++r.counts.agents[activity_slot(a.activity)];
+    timeline_.push_back(r);
   }
   [[nodiscard]] coordinate::agent_activity activity_of(std::size_t i) const {
     using act = coordinate::agent_activity;
@@ -704,8 +873,24 @@ class world {
   std::vector<world_agent<Dim>> agents_{};
   std::vector<stored_data> data_{};  ///< The user's agent objects, by agent index
   std::vector<world_subtask<Dim>> subtasks_{};
-  std::vector<world_task<F, Dim>> tasks_{};
+  std::vector<world_task<F, Dim>> tasks_{};  ///< In the order they were added (their slots)
   std::vector<world_event> events_{};
+  // Indexes (see the file comment: cost).
+  std::unordered_map<task_id, std::size_t> slot_{};  ///< Task id -> slot in tasks_
+  std::uint64_t next_task_id_ = 0;                   ///< One past the largest task id so far
+  std::vector<task_index> index_{};                  ///< By task slot
+  std::vector<std::size_t> task_slot_of_{};          ///< By subtask index
+  std::vector<std::vector<std::size_t>> servers_{};  ///< By subtask index
+  std::vector<std::size_t> moving_{};                ///< Moving targets not yet captured, ascending
+  std::vector<std::size_t> running_{};               ///< Started static subtasks, ascending
+  std::vector<std::size_t> candidates_{}, ready_{}, due_{};  ///< Scratch of rules 5 to 7
+  // Activity accounting (rule 8).
+  std::vector<capability_set> types_{};         ///< Agent types, in order of first appearance
+  std::vector<std::size_t> type_of_{};          ///< By agent index: its type
+  std::vector<activity_counts> type_counts_{};  ///< Scratch of rule 8, by type
+  activity_totals totals_{};
+  std::vector<activity_record> timeline_{};
+  std::size_t records_passed_ = 0;  ///< Multiples of record_every the timeline has passed
 };
 
 }  // namespace hulk::sim

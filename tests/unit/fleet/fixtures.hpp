@@ -10,26 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "../../harness/fleet_run_checker.hpp"
+#include "../../../examples/common/fleet_run_checker.hpp"
 
 namespace fleet_fixture {
 
 using world_t = hulk::sim::world<>;
 
-/// The world as the coordinator's executor: its clock, views and the last step's events.
-struct executor {
-  world_t& w;
-  std::span<const hulk::sim::world_event> last{};
-  using problem_type = world_t::problem_type;
-  using buffers_type = world_t::buffers_type;
-  [[nodiscard]] hulk::time_point now() const { return w.now(); }
-  [[nodiscard]] problem_type view(hulk::task_id t, std::span<const hulk::agent_id> m, buffers_type& b,
-                                  hulk::time_point nb) const {
-    return w.view(t, m, b, nb);
-  }
-  [[nodiscard]] auto state(hulk::agent_id a) const { return w.state(a); }
-  [[nodiscard]] std::span<const hulk::sim::world_event> events() const { return last; }
-};
+static_assert(hulk::fleet::FleetExecutor<world_t>);
 
 struct recorder {
   std::vector<hulk::fleet::trace_record> records;
@@ -132,7 +119,6 @@ inline run run_scenario(const scenario_options& o) {
     out.release_at.push_back(m * o.release_gap);
   }
   coordinator_t co(ids);
-  executor ex{w};
   std::size_t released = 0;
   while (w.now() < o.time_limit) {
     while (released < out.missions.size() && out.release_at[released] <= w.now() + 1e-9) {
@@ -146,7 +132,7 @@ inline run run_scenario(const scenario_options& o) {
         spec.area = t.area;
         spec.kind = t.kind;
         spec.subtasks = t.subtasks;
-        if (w.add_task(spec, t.eta) != tid) throw std::runtime_error("task ids disagree");
+        w.add_task(tid, spec, t.eta);
         hulk::capacity_vector req;
         for (const auto& s : t.subtasks) req[s.action.index()] = std::max<std::uint16_t>(req[s.action.index()], static_cast<std::uint16_t>(s.required));
         out.facts.tasks[tid] = {t.name, req};
@@ -154,11 +140,11 @@ inline run run_scenario(const scenario_options& o) {
       }
       ++released;
     }
-    const auto cmd = co.update(ex);
+    const auto cmd = co.update(w);
+    for (const auto& [agent, task] : cmd.assignments) w.assign(agent, task);
     for (const auto& p : cmd.plans) w.set_plan(p.agent, p.entries);
     if (released == out.missions.size() && co.all_missions_over()) break;
-    ex.last = w.step();
-    for (const auto& e : ex.last) {
+    for (const auto& e : w.step()) {
       out.world_events.push_back(e);
       out.world_event_times.push_back(w.now());
     }

@@ -114,6 +114,7 @@ TEST(World, HiddenSubtasksAreDetectedWithinTheSensingRadius) {
                  eta);
   hulk::sim::problem_buffers<2> buf;
   const agent_id a = w.add_agent(vec(6, 10), 1.5, {perception});
+  w.assign(a, t);  // only the task's own agents sense for it
   const std::vector<agent_id> team{a};
   EXPECT_TRUE(w.view(t, team, buf).subtasks.empty());
   w.set_plan(a, {entry{.time = 0.0, .goal = vec(14, 10)}});

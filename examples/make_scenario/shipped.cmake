@@ -1,0 +1,32 @@
+# A shipped scenario file: it checks, with the counts given, and its "generated_by" command
+# reproduces it byte for byte. Usage:
+#   cmake -DTOOL=<make_scenario> -DFILE=<scenario.json> -DDIR=<scratch dir>
+#         -DOUT=<regex for --check's stdout> -P shipped.cmake
+execute_process(COMMAND "${TOOL}" --check "${FILE}"
+  RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
+message("${_out}${_err}")
+if(NOT _rc EQUAL 0)
+  message(FATAL_ERROR "check failed (${_rc})")
+endif()
+if(NOT "${_out}" MATCHES "${OUT}")
+  message(FATAL_ERROR "check output does not match '${OUT}'")
+endif()
+file(READ "${FILE}" _json)
+string(JSON _command GET "${_json}" generated_by)
+separate_arguments(_command UNIX_COMMAND "${_command}")
+list(POP_FRONT _command _program)
+if(NOT _program STREQUAL "make_scenario")
+  message(FATAL_ERROR "generated_by does not start with make_scenario: ${_program}")
+endif()
+file(MAKE_DIRECTORY "${DIR}")
+get_filename_component(_name "${FILE}" NAME)
+set(_again "${DIR}/${_name}")
+file(REMOVE "${_again}")
+execute_process(COMMAND "${TOOL}" ${_command} --out "${_again}" RESULT_VARIABLE _rc ERROR_VARIABLE _err)
+if(NOT _rc EQUAL 0)
+  message(FATAL_ERROR "regeneration failed (${_rc}): ${_err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${FILE}" "${_again}" RESULT_VARIABLE _same)
+if(NOT _same EQUAL 0)
+  message(FATAL_ERROR "'${_program} ${_command}' does not reproduce ${FILE} (see ${_again})")
+endif()
