@@ -89,6 +89,10 @@ struct forward {
   void on_trace(const fleet::trace_record& r) {
     if constexpr (requires { user->on_trace(r); }) user->on_trace(r);
   }
+  template <class Problem>
+  void on_planning_problem(const Problem& p) {
+    if constexpr (requires { user->on_planning_problem(p); }) user->on_planning_problem(p);
+  }
 };
 
 [[nodiscard]] inline fleet::fleet_task<2, saturating_duration> planned_task(const scenario& s, const task& t,
@@ -111,7 +115,9 @@ struct forward {
 }  // namespace detail
 
 /// Runs `s` (see the file comment). The observer may declare `on_trace(const
-/// fleet::trace_record&)` (every record of the coordinator's trace), `on_release(const
+/// fleet::trace_record&)` (every record of the coordinator's trace),
+/// `on_planning_problem(const fleet::planning_problem<>&)` (before every planning call),
+/// `on_release(const
 /// run_view<...>&, const fleet::release_result&)` (after each release), and
 /// `on_progress(const run_view<...>&)` (every `progress_every` simulated seconds, and at the
 /// end). Throws `hulk::invalid_argument` when a mission of `s` cannot be decomposed (a
