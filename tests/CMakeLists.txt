@@ -56,3 +56,7 @@ set_tests_properties(test_link PROPERTIES LABELS "link")
 if(HULK_BUILD_PACKAGE_TESTS)
   add_subdirectory(package)
 endif()
+
+# The module graph's include rules (one-way dependencies).
+add_test(NAME include_rules COMMAND ${CMAKE_COMMAND} -P "${CMAKE_CURRENT_SOURCE_DIR}/include_rules.cmake")
+set_tests_properties(include_rules PROPERTIES LABELS "static")

@@ -4,8 +4,8 @@
 //    member counting for every action it can perform);
 //  - ordering: a task starts only after every finish-before-start predecessor of its
 //    mission's poset finished; the tasks of a start-together group start at one time;
-//  - non-preemption: an agent is in at most one crew at a time, and a crew's task is not
-//    started again until it finished or was reopened;
+//  - non-preemption: an agent is in at most one crew at a time, and a task is not started
+//    again until it was reopened (never after it finished);
 //  - no failed agent is planned: after its failure an agent is in no crew, no new team and
 //    no local plan;
 //  - acceptance: each finished mission's start order (one letter per unit, a task or a group
@@ -88,6 +88,7 @@ inline std::vector<std::string> check_run(const std::vector<hulk::fleet::trace_r
         break;
       case kind::task_started: {
         if (crew_of.count(r.task) != 0) complain("task " + id(r.task) + " started twice without ending");
+        if (finished.count(r.task) != 0) complain("task " + id(r.task) + " started again after it finished");
         // Capacity: the crew covers the requirement.
         const auto f = facts.tasks.find(r.task);
         if (f == facts.tasks.end()) {

@@ -4,13 +4,15 @@
 //
 //   hulk_sim [SCENARIO.json] [--seed S] [--alpha A] [--time-limit S] [--trace FILE]
 //            [--svg DIR] [--check] [--quiet]
+//   hulk_sim --verify TRACE.jsonl [SCENARIO.json]
 //
 // Default scenario: examples/scenarios/paper.json (N = 80, 4 missions). While it runs it
 // prints progress (simulated time, missions released / done, subteams, replans) on one
 // updating line when stdout is a terminal, plain lines otherwise; then one metric per line.
 // --trace writes every record of the coordinator's trace as JSON lines; --svg writes a
 // snapshot of the world at each release and a timeline of subteams and agent modes;
-// --check runs the independent whole-run checker over the trace.
+// --check runs the independent whole-run checker over the trace; --verify reads a trace file
+// back and checks it against the scenario it was run on (exit 0 valid, 1 not).
 // Exit: 0 when every task was done, 1 when tasks were left undone, 2 on bad input.
 #include <hulk/fleet.hpp>
 #include <hulk/scenario.hpp>
@@ -47,7 +49,7 @@ struct arguments {
   std::string scenario = std::string(HULK_SCENARIO_DIR) + "/paper.json";
   std::optional<std::uint64_t> seed;
   std::optional<double> alpha, time_limit;
-  std::string trace, svg;
+  std::string trace, svg, verify;
   bool check = false, quiet = false;
 };
 
@@ -81,6 +83,7 @@ arguments parse(int argc, char** argv) {
     else if (s == "--trace") a.trace = value();
     else if (s == "--svg") a.svg = value();
     else if (s == "--check") a.check = true;
+    else if (s == "--verify") a.verify = value();
     else if (s == "--quiet") a.quiet = true;
     else if (s == "--help" || s == "-h") usage("runs a scenario");
     else if (!s.empty() && s[0] == '-') usage("unknown option '" + s + "'");
@@ -111,6 +114,7 @@ nlohmann::json to_json(const hulk::fleet::trace_record& r) {
   switch (r.what) {
     case kind::mission_released: {
       j["formula"] = r.text;
+      j["names"] = r.names;
       nlohmann::json b = nlohmann::json::array(), g = nlohmann::json::array();
       for (const auto& [x, y] : r.before) b.push_back({x.value(), y.value()});
       for (const auto& grp : r.together) g.push_back(ids(grp));
@@ -141,6 +145,74 @@ nlohmann::json to_json(const hulk::fleet::trace_record& r) {
       break;
   }
   return j;
+}
+
+hulk::fleet::trace_record from_json(const nlohmann::json& j) {
+  using kind = hulk::fleet::trace_record::kind;
+  hulk::fleet::trace_record r;
+  const std::string k = j.at("kind").get<std::string>();
+  bool known = false;
+  for (int q = 0; q <= static_cast<int>(kind::local_plan); ++q)
+    if (hulk::fleet::to_string(static_cast<kind>(q)) == k) {
+      r.what = static_cast<kind>(q);
+      known = true;
+    }
+  if (!known) throw std::runtime_error("unknown record kind '" + k + "'");
+  r.time = j.at("time").get<double>();
+  if (j.contains("mission")) r.mission = hulk::mission_id{j["mission"].get<unsigned>()};
+  if (j.contains("task")) r.task = hulk::task_id{j["task"].get<unsigned>()};
+  if (j.contains("team")) r.team = hulk::team_id{j["team"].get<unsigned>()};
+  if (j.contains("agents"))
+    for (const auto& a : j["agents"]) r.agents.push_back(hulk::agent_id{a.get<unsigned>()});
+  if (j.contains("tasks"))
+    for (const auto& t : j["tasks"]) r.tasks.push_back(hulk::task_id{t.get<unsigned>()});
+  if (j.contains("names"))
+    for (const auto& n : j["names"]) r.names.push_back(n.get<std::string>());
+  if (j.contains("formula")) r.text = j["formula"].get<std::string>();
+  if (j.contains("before"))
+    for (const auto& b : j["before"]) r.before.emplace_back(hulk::task_id{b[0].get<unsigned>()}, hulk::task_id{b[1].get<unsigned>()});
+  if (j.contains("together"))
+    for (const auto& g : j["together"]) {
+      std::vector<hulk::task_id> group;
+      for (const auto& t : g) group.push_back(hulk::task_id{t.get<unsigned>()});
+      r.together.push_back(std::move(group));
+    }
+  if (j.contains("accepted")) r.flag = j["accepted"].get<bool>();
+  if (j.contains("response_time_s")) r.value = j["response_time_s"].get<double>();
+  return r;
+}
+
+/// What the checker needs to know beyond the trace: the fleet's capabilities and each
+/// released task's proposition and requirement (from the scenario).
+fleet_harness::run_facts facts_of(const hulk::scenario::scenario& spec, const std::vector<hulk::fleet::trace_record>& records) {
+  fleet_harness::run_facts facts;
+  facts.num_actions = spec.actions.size();
+  for (const auto& a : hulk::scenario::initial_fleet(spec)) facts.agents[a.id] = a.caps;
+  for (const auto& r : records) {
+    if (r.what != hulk::fleet::trace_record::kind::mission_released) continue;
+    if (r.mission.index() >= spec.missions.size() || r.names.size() != r.tasks.size())
+      throw std::runtime_error("the trace does not belong to this scenario");
+    const auto& ms = spec.missions[r.mission.index()];
+    for (std::size_t i = 0; i < r.tasks.size(); ++i) {
+      const auto it = std::find_if(ms.tasks.begin(), ms.tasks.end(), [&](const auto& x) { return x.name == r.names[i]; });
+      if (it == ms.tasks.end()) throw std::runtime_error("the trace names a task '" + r.names[i] + "' the scenario lacks");
+      const auto ts = hulk::scenario::make_task_spec(spec, *it);
+      hulk::capacity_vector req;
+      // A task with hidden subtasks is started on its estimate (one agent of its action).
+      for (const auto& sub : ts.subtasks) {
+        const auto n = static_cast<std::uint16_t>(it->kind == hulk::task_kind::static_unknown ? 1 : sub.required);
+        req[sub.action.index()] = std::max(req[sub.action.index()], n);
+      }
+      facts.tasks[r.tasks[i]] = {r.names[i], req};
+    }
+  }
+  return facts;
+}
+
+int report(const std::vector<std::string>& problems) {
+  std::cout << "trace_check: " << (problems.empty() ? "ok" : "FAILED") << '\n';
+  for (const auto& p : problems) std::cout << "  " << p << '\n';
+  return problems.empty() ? 0 : 1;
 }
 
 struct observer {
@@ -251,6 +323,26 @@ int main(int argc, char** argv) {
     std::cerr << "hulk_sim: " << e.what() << '\n';
     return 2;
   }
+  if (!args.verify.empty()) {
+    std::ifstream in(args.verify);
+    if (!in) {
+      std::cerr << "hulk_sim: cannot open " << args.verify << '\n';
+      return 2;
+    }
+    std::vector<hulk::fleet::trace_record> records;
+    std::string line;
+    std::size_t n = 0;
+    try {
+      while (std::getline(in, line)) {
+        ++n;
+        if (!line.empty()) records.push_back(from_json(nlohmann::json::parse(line)));
+      }
+      return report(fleet_harness::check_run(records, facts_of(spec, records)));
+    } catch (const std::exception& e) {
+      std::cerr << "hulk_sim: " << args.verify << ", line " << n << ": " << e.what() << '\n';
+      return 2;
+    }
+  }
   if (!args.svg.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(args.svg, ec);
@@ -310,28 +402,7 @@ int main(int argc, char** argv) {
     out << hulk_sim::timeline_svg(obs.timeline);
   }
   if (args.check) {
-    fleet_harness::run_facts facts;
-    facts.num_actions = spec.actions.size();
-    for (const auto& a : hulk::scenario::initial_fleet(spec)) facts.agents[a.id] = a.caps;
-    for (const auto& r : obs.records) {
-      if (r.what != hulk::fleet::trace_record::kind::mission_released) continue;
-      const auto& ms = spec.missions[r.mission.index()];
-      for (std::size_t i = 0; i < r.tasks.size(); ++i) {
-        const auto& t = *std::find_if(ms.tasks.begin(), ms.tasks.end(), [&](const auto& x) { return x.name == r.names[i]; });
-        const auto ts = hulk::scenario::make_task_spec(spec, t);
-        hulk::capacity_vector req;
-        // A task with hidden subtasks is started on its estimate (one agent of its action).
-        for (const auto& j : ts.subtasks) {
-          const auto n = static_cast<std::uint16_t>(t.kind == hulk::task_kind::static_unknown ? 1 : j.required);
-          req[j.action.index()] = std::max(req[j.action.index()], n);
-        }
-        facts.tasks[r.tasks[i]] = {r.names[i], req};
-      }
-    }
-    const auto problems = fleet_harness::check_run(obs.records, facts);
-    std::cout << "trace_check: " << (problems.empty() ? "ok" : "FAILED") << '\n';
-    for (const auto& p : problems) std::cout << "  " << p << '\n';
-    if (!problems.empty()) return 1;
+    if (report(fleet_harness::check_run(obs.records, facts_of(spec, obs.records))) != 0) return 1;
   }
   if (!m.all_accepted) {
     std::cout << "warning: a mission's executed order was not accepted by its automaton\n";

@@ -31,3 +31,15 @@ foreach(f snapshot_0.svg snapshot_1.svg snapshot_2.svg snapshot_3.svg timeline.s
     message(FATAL_ERROR "${f} is not an SVG document")
   endif()
 endforeach()
+# The trace file alone is enough to check the run.
+execute_process(COMMAND "${PROGRAM}" --verify "${OUT}/trace.jsonl" "${SCENARIO}" RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "trace_check: ok")
+  message(FATAL_ERROR "hulk_sim --verify: ${rc}: ${out}")
+endif()
+# A tampered trace (a task started twice) is caught.
+file(STRINGS "${OUT}/trace.jsonl" started REGEX "\"kind\":\"task_started\"" LIMIT_COUNT 1)
+file(APPEND "${OUT}/trace.jsonl" "${started}\n")
+execute_process(COMMAND "${PROGRAM}" --verify "${OUT}/trace.jsonl" "${SCENARIO}" RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 1 OR NOT out MATCHES "trace_check: FAILED")
+  message(FATAL_ERROR "a tampered trace passed: ${rc}: ${out}")
+endif()

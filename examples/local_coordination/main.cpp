@@ -5,7 +5,7 @@
 //   local_coordination [--case delivery|surveillance|capture|all] [--seed N] [--seeds K]
 //                      [--agents N] [--subtasks M] [--alpha A]
 //
-// Defaults follow SCENARIO.md (13 delivery subtasks, 15 surveillance subtasks, 17 capture
+// Defaults follow docs/scenario.md (13 delivery subtasks, 15 surveillance subtasks, 17 capture
 // targets; subteams of 25, 20 and 30 agents). `--alpha` makes each agent fail with that
 // probability at a uniform time in the first 10 s. Exit code 0, or 2 for bad arguments.
 #include <hulk/coordinate.hpp>

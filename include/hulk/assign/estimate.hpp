@@ -40,7 +40,7 @@
 
 namespace hulk::assign {
 
-/// Knobs of the duration estimate (defaults from SCENARIO.md).
+/// Knobs of the duration estimate (defaults from docs/scenario.md).
 struct estimate_options {
   double nominal_speed = 1.5;   ///< m/s, for travel inside a region
   double sensing_radius = 2.0;  ///< m, for the sweep of unknown tasks

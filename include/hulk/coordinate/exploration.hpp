@@ -158,7 +158,7 @@ class exploration_grid {
 /// Knobs of case 2.
 struct exploration_options {
   double cell_size = 0.5;         ///< m
-  double sensing_radius = 2.0;    ///< m (SCENARIO.md); must match the executor's
+  double sensing_radius = 2.0;    ///< m (docs/scenario.md); must match the executor's
   double point_spacing = 1.0;     ///< m between exploration points of one batch
   std::size_t batch_size = 4;     ///< Detected subtasks per rolling batch
   duration visit_duration = 0.0;  ///< Time spent at an exploration point

@@ -49,7 +49,7 @@ enum class routing_method {
   exact,      ///< The MILP whatever the size (after the heuristic, which gives its bound)
 };
 
-/// Knobs of case 1. Defaults are sized for the experiments (SCENARIO.md: ~13 delivery
+/// Knobs of case 1. Defaults are sized for the experiments (docs/scenario.md: ~13 delivery
 /// subtasks, subteams of up to 25 agents) and the < 20 ms per call target.
 struct routing_options {
   routing_method method = routing_method::automatic;

@@ -93,7 +93,7 @@ struct agent_state {
   using data_type = Data;
   agent_id id{};
   vector pos = basic_agent<Dim>::zero();
-  double speed = 1.5;  ///< m/s (SCENARIO.md); equals the user agent's max speed when it has one
+  double speed = 1.5;  ///< m/s (docs/scenario.md); equals the user agent's max speed when it has one
   capability_set caps{};
   bool alive = true;
   agent_activity activity = agent_activity::idle;

@@ -107,7 +107,7 @@ struct basic_agent {
   using vector = Eigen::Matrix<double, Dim, 1>;
   agent_id id{};
   vector pos = zero();
-  double speed = 1.5;  ///< m/s (SCENARIO.md: 1.5 for every type)
+  double speed = 1.5;  ///< m/s (docs/scenario.md: 1.5 for every type)
   capability_set caps{};
   time_point free_at = 0.0;      ///< t_hat_i
   vector free_pos = zero();      ///< x_hat_i

@@ -44,7 +44,7 @@ struct failure {
   time_point time = infinity;
 };
 
-/// Failures as in SCENARIO.md: each of `num_agents` agents fails with probability `alpha`,
+/// Failures as in docs/scenario.md: each of `num_agents` agents fails with probability `alpha`,
 /// at a time drawn uniformly in [0, horizon).
 [[nodiscard]] inline std::vector<failure> draw_failures(std::size_t num_agents, double alpha,
                                                         duration horizon, std::uint64_t seed) {

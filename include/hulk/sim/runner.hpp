@@ -27,7 +27,7 @@
 namespace hulk::sim {
 
 struct run_options {
-  time_point time_limit = 600.0;     ///< s (SCENARIO.md)
+  time_point time_limit = 600.0;     ///< s (docs/scenario.md)
   bool stop_when_infeasible = true;  ///< Return as soon as the strategy reports infeasible
   /// The not-before start of every local problem of the run (absolute; -infinity: none): the
   /// common start Alg. 1 gives the subteams of a group that must start together.

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Seeded local scenarios after SCENARIO.md: one task of the paper's three kinds and a
+/// Seeded local scenarios after docs/scenario.md: one task of the paper's three kinds and a
 /// subteam arriving at its region, for tests, benchmarks and examples of local coordination.
 ///
 ///  - Actions: 0 perception, 1 delivery, 2 grasping; base durations 2, 3, 4 s with
@@ -48,7 +48,7 @@ inline constexpr action_id grasping_action{2u};
   }
 }
 
-/// eta of SCENARIO.md.
+/// eta of docs/scenario.md.
 [[nodiscard]] inline saturating_duration scenario_duration() {
   return saturating_duration({2.0, 3.0, 4.0}, 0.5);
 }

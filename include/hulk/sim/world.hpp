@@ -50,7 +50,7 @@
 ///     capable; it takes eta(n_j, a_j, k) for those k capable agents.
 ///  7. A moving target is captured once at least n_j capable live agents whose current entry
 ///     serves it, with the entry's time reached, stay within `capture_radius` for
-///     `capture_dwell` seconds (SCENARIO.md: 1 m, 1 s); while they do it is in progress, and it
+///     `capture_dwell` seconds (docs/scenario.md: 1 m, 1 s); while they do it is in progress, and it
 ///     is interrupted when they no longer do. Targets are taken in id order, so agents that
 ///     go on from a captured target may already count for a later one in the same step.
 ///  8. Every agent's activity is updated (an agent_idle event when a plan has run out), and
@@ -242,9 +242,9 @@ class world {
   /// The task the agent works for (invalid: none).
   [[nodiscard]] task_id assignment(agent_id agent) const { return agent_at(agent).task; }
 
-  /// The agent stops for good at `time` (SCENARIO.md: failures).
+  /// The agent stops for good at `time` (docs/scenario.md: failures).
   void schedule_failure(agent_id agent, time_point time) { at(agent).fails_at = time; }
-  /// SCENARIO.md's failures: each agent added so far fails with probability `alpha`, at a time
+  /// docs/scenario.md's failures: each agent added so far fails with probability `alpha`, at a time
   /// uniform in [0, window) (absolute), drawn in agent-id order with `draw_failures`
   /// (random.hpp), so a seed gives the same failures on every platform. An agent drawn to
   /// fail gets that time as by `schedule_failure`; the others keep theirs. Throws

@@ -21,7 +21,7 @@
 
 namespace hulk::sim {
 
-/// Knobs of the world (SCENARIO.md defaults).
+/// Knobs of the world (docs/scenario.md defaults).
 struct world_options {
   duration dt = 0.1;                  ///< s, fixed step
   double sensing_radius = 2.0;        ///< m: hidden subtasks are detected within it

@@ -28,7 +28,7 @@ concept DurationFunction = std::copy_constructible<F> &&
   { f(n, a, k) } -> std::convertible_to<duration>;
 };
 
-/// eta(k) = d_a * (floor + (1 - floor) * n / k) for k >= n (SCENARIO.md: floor = 0.5 and
+/// eta(k) = d_a * (floor + (1 - floor) * n / k) for k >= n (docs/scenario.md: floor = 0.5 and
 /// d_perception = 2 s, d_delivery = 3 s, d_grasping = 4 s).
 class saturating_duration {
  public:

@@ -32,7 +32,7 @@ template <int Dim = 2>
 struct region {
   using vector = Eigen::Matrix<double, Dim, 1>;
   vector center = basic_agent<Dim>::zero();
-  double radius = 3.0;  ///< SCENARIO.md: task regions are discs of radius 3 m
+  double radius = 3.0;  ///< docs/scenario.md: task regions are discs of radius 3 m
   [[nodiscard]] bool contains(const vector& p) const { return (p - center).norm() <= radius; }
 };
 

@@ -1,4 +1,4 @@
-// Invariants of Alg. 1 on random instances shaped like SCENARIO.md, with existing subteams
+// Invariants of Alg. 1 on random instances shaped like docs/scenario.md, with existing subteams
 // and unavailable agents: the capacity update (eq. 6) and the fleet bound (eq. 7) hold;
 // before- and together-relations hold in the estimated schedule; executing and finished
 // tasks are never assigned; the covering formation meets every lower bound with distinct,

@@ -44,7 +44,7 @@ struct instance {
 };
 
 /// The paper's three agent types: A {perception, delivery}, B {perception, grasping},
-/// C {delivery, grasping} (SCENARIO.md).
+/// C {delivery, grasping} (docs/scenario.md).
 inline capability_set type_caps(int type) {
   switch (type) {
     case 0:

@@ -29,7 +29,7 @@ using plan = hulk::coordinate::agent_plan<2>;
 
 inline const action_id perception{0u}, delivery{1u}, grasping{2u};
 
-/// The paper's three agent types (SCENARIO.md): A {perception, delivery},
+/// The paper's three agent types (docs/scenario.md): A {perception, delivery},
 /// B {perception, grasping}, C {delivery, grasping}.
 inline capability_set type_caps(int type) {
   switch (type) {

@@ -1,4 +1,4 @@
-// Small seeded fleet scenarios shaped like SCENARIO.md (types A/B/C, two bases, missions of
+// Small seeded fleet scenarios shaped like docs/scenario.md (types A/B/C, two bases, missions of
 // the paper's template), run end to end: the coordinator drives the headless world.
 #pragma once
 

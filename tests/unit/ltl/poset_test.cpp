@@ -153,7 +153,7 @@ TEST(Poset, ConjunctiveLabelStartsTogether) {
 }
 
 // The paper's first mission has 8 tasks, 8 finish-before-start pairs and 1 start-together
-// pair. Built as SCENARIO.md prescribes: two full template instances, the template as
+// pair. Built as docs/scenario.md prescribes: two full template instances, the template as
 // printed for a third region, and the start-together pair F(del_3 & surv_1).
 constexpr const char* first_mission =
     "F(del_1 & F surv_1) & (!cap_1 U surv_1) & F cap_1 & "

@@ -196,7 +196,7 @@ TEST(FleetWorld, RunLocalAssignsItsSubteamToItsTask) {
   for (agent_id a : placed.subteam) EXPECT_EQ(w.assignment(a), placed.task);
 }
 
-// SCENARIO.md: each agent fails with probability alpha at a time uniform in the first 300 s.
+// docs/scenario.md: each agent fails with probability alpha at a time uniform in the first 300 s.
 // The truth is recomputed here from the raw generator: per agent in id order, 53 bits for the
 // coin, then 53 bits for the time.
 TEST(FleetWorld, RandomFailuresFollowAlphaAndTheWindowReproducibly) {

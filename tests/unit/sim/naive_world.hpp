@@ -73,7 +73,7 @@ class world {
   void assign(hulk::agent_id a, hulk::task_id t) { agents.at(a.index()).task = t; }
   void schedule_failure(hulk::agent_id a, double time) { agents.at(a.index()).fails_at = time; }
   void schedule_random_failures(double alpha, double window, std::uint64_t seed) {
-    // The draw of SCENARIO.md, written out: per agent in id order, u then the time.
+    // The draw of docs/scenario.md, written out: per agent in id order, u then the time.
     sim::random_engine r(seed);
     for (auto& a : agents) {
       const double u = sim::uniform01(r);
