@@ -1,5 +1,5 @@
 // Alg. 1 (task assignment search + covering subteam formation) on random instances shaped
-// like SCENARIO.md. Time per planning call (ms), with counters: nodes expanded per call,
+// like docs/scenario.md. Time per planning call (ms), with counters: nodes expanded per call,
 // time per expanded node (us), the search's and the formation's milliseconds per call and
 // the formation's share of the call (`form_share`).
 //

@@ -1,5 +1,5 @@
 // Planning time per call of the three local coordination strategies (paper, Sec. III-B), in
-// wall-clock time per call (the benchmark's time unit), on seeded SCENARIO.md instances:
+// wall-clock time per call (the benchmark's time unit), on seeded docs/scenario.md instances:
 //   BM_Routing/<agents>/<subtasks>      case 1: a full collaborative-routing plan
 //   BM_RoutingAgentAware/<agents>/<subtasks>  the same under an agent-aware navigation model
 //                                       (one leg table per agent instead of one per speed)

@@ -1,6 +1,6 @@
 // Mission automata and posets (paper, Sec. III-A.1): wall-clock time per call, in the
 // unit Google Benchmark prints (ns/us/ms per iteration), for missions of 3, 8, 12 and 20
-// tasks built as SCENARIO.md prescribes: full template instances
+// tasks built as docs/scenario.md prescribes: full template instances
 // F(del_i & F surv_i) & (!cap_i U surv_i) & F cap_i over distinct regions, the template
 // as printed (no cap) for a last region when the task count leaves two over, and one
 // start-together pair F(del_k & surv_1). The 8-task mission is the one shaped like the

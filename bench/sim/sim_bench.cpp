@@ -1,12 +1,12 @@
 // Cost of one step of the whole-fleet headless world (sim/world.hpp), in microseconds of
 // wall-clock time per step (counter `us_per_step`; the benchmark's own time is per step too):
-//   BM_WorldStep/<agents>/<subtasks>   a seeded world shaped like SCENARIO.md: the fleet at the
+//   BM_WorldStep/<agents>/<subtasks>   a seeded world shaped like docs/scenario.md: the fleet at the
 //                                      two bases, every task of the run already released (a
 //                                      third each of delivery, surveillance (half of them
 //                                      hidden) and capture), subteams of 8 assigned to the
 //                                      first tasks and sent along plans that serve their
 //                                      subtasks, failures with alpha = 0.05.
-// Sizes: 80/500, 150/1319 (SCENARIO.md, N = 80 and N = 150) and 600/5000 (growth). Each run
+// Sizes: 80/500, 150/1319 (docs/scenario.md, N = 80 and N = 150) and 600/5000 (growth). Each run
 // takes 1200 steps: a world runs 60 s of simulated time (600 steps of 0.1 s), then a fresh
 // one (same seed) is built outside the timing, so the measured steps mix travel, waiting,
 // execution and capture.
