@@ -72,6 +72,22 @@ static_assert(!hulk::fleet::FleetExecutor<fleet_static::executor_without_events>
 
 static_assert(hulk::Task<hulk::fleet::fleet_task<2>>);
 
+namespace fleet_static {
+struct records {
+  void on_trace(const hulk::fleet::trace_record&) {}
+};
+struct misspelt {
+  void on_tarce(const hulk::fleet::trace_record&) {}
+};
+struct wrong_parameter {
+  void on_trace(int) {}
+};
+}  // namespace fleet_static
+static_assert(hulk::fleet::CoordinatorObserver<hulk::null_observer>);
+static_assert(hulk::fleet::CoordinatorObserver<fleet_static::records>);
+static_assert(!hulk::fleet::CoordinatorObserver<fleet_static::misspelt>);
+static_assert(!hulk::fleet::CoordinatorObserver<fleet_static::wrong_parameter>);
+
 // The coordinator instantiates with the archetypes (a user swaps planner and strategies
 // without touching the loop).
 template class hulk::fleet::coordinator<2, hulk::saturating_duration, hulk::straight_line_navigation, void,

@@ -15,6 +15,7 @@
 
 #include "hulk/coordinate/concepts.hpp"
 #include "hulk/coordinate/types.hpp"
+#include "hulk/core/observer.hpp"
 #include "hulk/core/ids.hpp"
 #include "hulk/core/units.hpp"
 #include "hulk/fleet/problem.hpp"
@@ -91,5 +92,18 @@ concept FleetExecutor = requires(const E& e, task_id t, std::span<const agent_id
     { r.task } -> std::convertible_to<task_id>;
   };
 };
+
+/// An observer of the coordinator.
+///
+/// *Syntactic*: `hulk::null_observer`, or a type with `on_trace(const trace_record&)` (every
+/// record of the run's trace) and optionally `on_planning_problem(const Problem&)` (a
+/// template, or taking the coordinator's `planning_problem`: the problem of every planning
+/// call). A type without an `on_trace` that takes a record (none, misspelt, or the wrong
+/// parameter) is rejected, so a misspelt hook is a compile error instead of a silent observer.
+/// *Semantic*: hooks record; they do not throw and do not change the coordinator.
+/// *Models*: `null_observer`; the recorders of tests/unit/fleet and examples/hulk_sim.
+template <class O>
+concept CoordinatorObserver =
+    std::same_as<std::remove_cvref_t<O>, null_observer> || requires(O& o, const trace_record& r) { o.on_trace(r); };
 
 }  // namespace hulk::fleet

@@ -113,7 +113,7 @@ template <int Dim = 2, DurationFunction F = saturating_duration, class Nav = str
           class Data = void, class Planner = hulk_planner, class Strategies = default_strategies<Dim>,
           class Observer = null_observer>
 requires FleetPlanner<Planner, planning_problem<Dim, F, Nav, Data>> &&
-    StrategySet<Strategies, coordinate::local_problem<F, Dim, Nav, Data>>
+    StrategySet<Strategies, coordinate::local_problem<F, Dim, Nav, Data>> && CoordinatorObserver<Observer>
 class coordinator {
  public:
   using task_type = fleet_task<Dim, F>;

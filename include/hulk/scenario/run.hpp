@@ -24,6 +24,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -170,6 +171,15 @@ template <class Observer = null_observer>
   double next_progress = 0.0;
   const double tol = 1e-9;
   auto view = [&] { return run_view<world_type, coordinator_type>{s, w, coordinator, released}; };
+  static_assert(std::is_same_v<std::remove_cvref_t<Observer>, null_observer> ||
+                    requires(const fleet::trace_record& r, const fleet::release_result& rr,
+                             const fleet::planning_problem<>& pp) {
+                      requires requires { observer.on_trace(r); } || requires { observer.on_release(view(), rr); } ||
+                                   requires { observer.on_progress(view()); } ||
+                                   requires { observer.on_planning_problem(pp); };
+                    },
+                "scenario::run: the observer declares none of on_trace, on_release, on_progress, "
+                "on_planning_problem (a misspelt hook would never be called)");
   while (true) {
     while (released < order.size() && at[order[released]] <= w.now() + tol) {
       const mission& ms = s.missions[order[released]];
@@ -180,9 +190,10 @@ template <class Observer = null_observer>
       const fleet::release_result r = coordinator.release(rel, w.now());
       if (r.status != hulk::status::optimal)
         throw invalid_argument("scenario::run: mission '" + ms.name + "': " + r.message);
-      for (const auto& [name, id] : r.tasks) {
-        const task& t = *std::find_if(ms.tasks.begin(), ms.tasks.end(), [&](const task& x) { return x.name == name; });
-        w.add_task(id, make_task_spec(s, t), d);
+      for (const auto& entry : r.tasks) {  // not a structured binding: clang 14 cannot capture one
+        const task& t =
+            *std::find_if(ms.tasks.begin(), ms.tasks.end(), [&](const task& x) { return x.name == entry.first; });
+        w.add_task(entry.second, make_task_spec(s, t), d);
         ++m.tasks;
         m.subtasks += t.subtasks.size();
       }

@@ -81,6 +81,8 @@ TEST(Coordinator, FailuresKeepEveryInvariant) {
     EXPECT_TRUE(bad.empty()) << "seed " << seed << ":\n" << join(bad);
   }
   EXPECT_GT(failures, 5);
+  // The seeds must also exercise trigger III: a subteam left short by a failure reopens its task.
+  EXPECT_GT(reopened, 0);
 }
 
 TEST(Coordinator, MalformedReleasesChangeNothing) {

@@ -125,7 +125,9 @@ inline run run_scenario(const scenario_options& o) {
       const auto& m = out.missions[released];
       const auto r = co.release(m, w.now());
       if (r.status != hulk::status::optimal) throw std::runtime_error("release failed: " + r.message);
-      for (const auto& [name, tid] : r.tasks) {
+      for (const auto& entry : r.tasks) {
+        const auto& name = entry.first;
+        const auto tid = entry.second;
         const auto& t = *std::find_if(m.tasks.begin(), m.tasks.end(), [&](const auto& x) { return x.name == name; });
         hulk::task_spec<2> spec;
         spec.name = t.name;
