@@ -2,6 +2,7 @@
 /// @file
 /// Umbrella header of the milp module: hulk's small dense LP/MILP solver.
 
+#include "hulk/milp/backend.hpp"
 #include "hulk/milp/builder.hpp"
 #include "hulk/milp/concepts.hpp"
 #include "hulk/milp/events.hpp"

@@ -3,8 +3,14 @@
 /// Concepts of the milp module.
 
 #include <concepts>
+#include <cstddef>
+#include <optional>
+#include <string_view>
 
+#include "hulk/core/units.hpp"
 #include "hulk/milp/events.hpp"
+#include "hulk/milp/model.hpp"
+#include "hulk/milp/result.hpp"
 
 namespace hulk::milp {
 
@@ -25,5 +31,29 @@ concept NodeObserver = BranchObserver<O> && requires(O& o, const node_event& e) 
 template <class O>
 concept IncumbentObserver =
     BranchObserver<O> && requires(O& o, const incumbent_event& e) { o.on_incumbent(e); };
+
+/// The work a backend may spend on one solve; every limit is optional and a backend honours
+/// each it is given (then it returns the matching limit status with its incumbent, if any).
+/// `node_limit` counts branch-and-bound nodes; `time_limit` is wall-clock seconds.
+struct solver_limits {
+  std::optional<duration> time_limit{};
+  std::optional<std::size_t> node_limit{};
+};
+
+/// A MILP backend: a model in, a `solve_result` out.
+///
+/// *Syntactic*: for a mutable `s`, `s.solve(model, limits)` returns `solve_result`;
+/// `s.name()` names the backend (for tables and traces).
+/// *Semantic*: `status` is one of `solve`'s statuses (invalid_input for a model that fails
+/// `check_model`, optimal, infeasible, unbounded, a limit status with the incumbent if any,
+/// numerical_error); `objective` and `x` are in the model's own sense and space; `bound` is a
+/// proven bound; the limits are honoured. Same model, same answer status and objective as
+/// any other model of the concept (up to tolerances and ties between optimal points).
+/// *Models*: `dense_solver` (hulk's own, backend.hpp); `cbc_solver` (cbc.hpp, optional).
+template <class S>
+concept MilpSolver = requires(S& s, const model& m, const solver_limits& l) {
+  { s.solve(m, l) } -> std::same_as<solve_result>;
+  { s.name() } -> std::convertible_to<std::string_view>;
+};
 
 }  // namespace hulk::milp
