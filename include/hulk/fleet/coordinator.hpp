@@ -342,7 +342,9 @@ class coordinator {
     const auto guess = payload.subtasks.empty() ? subtask_spec<Dim>{} : payload.subtasks.back();
     std::vector<subtask_spec<Dim>> known;
     for (const auto& s : p.subtasks) known.push_back({s.required, s.action, s.location});
+    const std::size_t detected = known.size();
     while (known.size() < estimated) known.push_back(guess);
+    payload.estimated_subtasks = known.size() - detected;
     payload.subtasks = std::move(known);
   }
 

@@ -41,6 +41,10 @@ struct fleet_task {
   /// Known subtasks; for a task with hidden subtasks (static_unknown) the planner's estimate
   /// (the executor detects the real ones).
   std::vector<subtask_spec<Dim>> subtasks{};
+  /// The last `estimated_subtasks` entries of `subtasks` are the planner's estimate of hidden
+  /// ones, not detected subtasks (0 for known tasks). A subtask-level planner that sees only
+  /// what was detected (the C-MILP-2 and SAMP-2 baselines) skips them.
+  std::size_t estimated_subtasks = 0;
   F eta{};
 
   [[nodiscard]] const Eigen::Matrix<double, Dim, 1>& center() const noexcept { return area.center; }

@@ -109,6 +109,7 @@ struct forward {
   } else {
     const action_id a = spec.subtasks.empty() ? action_id{0u} : spec.subtasks.front().action;
     for (std::size_t k = 0; k < unknown_estimate; ++k) out.subtasks.push_back({1, a, spec.area.center});
+    out.estimated_subtasks = unknown_estimate;  // nothing detected yet
   }
   return out;
 }
