@@ -30,8 +30,15 @@ target_compile_features(hulk INTERFACE cxx_std_20)
 target_link_libraries(hulk INTERFACE Eigen3::Eigen Boost::headers)
 file(GLOB_RECURSE _hulk_headers CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/include/hulk/*.hpp")
+# cbc.hpp needs cbc: it belongs to the optional hulk::cbc target, never to hulk's own set
+# (which CMAKE_VERIFY_INTERFACE_HEADER_SETS compiles without cbc).
+set(_hulk_cbc_header "${CMAKE_CURRENT_SOURCE_DIR}/include/hulk/milp/cbc.hpp")
+list(REMOVE_ITEM _hulk_headers "${_hulk_cbc_header}")
 target_sources(hulk INTERFACE
   FILE_SET HEADERS BASE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/include" FILES ${_hulk_headers})
+
+# The optional cbc backend: HULK_WITH_CBC (AUTO, ON, OFF) and the target hulk::cbc.
+include(cmake/hulk_cbc.cmake)
 
 # ---------------------------------------------------------------------------------------
 # Development targets (not exported).
@@ -60,6 +67,9 @@ if(HULK_INSTALL)
   include(CMakePackageConfigHelpers)
   set(HULK_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/cmake/hulk")
   install(TARGETS hulk EXPORT hulkTargets FILE_SET HEADERS)
+  # cbc.hpp is installed with the other headers; a consumer that includes it links cbc
+  # itself (hulk::cbc is a build-tree target, not exported).
+  install(FILES "${_hulk_cbc_header}" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/hulk/milp")
   install(EXPORT hulkTargets NAMESPACE hulk:: DESTINATION "${HULK_CMAKE_INSTALL_DIR}")
   configure_package_config_file(cmake/hulkConfig.cmake.in
     "${PROJECT_BINARY_DIR}/hulkConfig.cmake"

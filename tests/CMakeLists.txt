@@ -22,6 +22,17 @@ foreach(_kind unit property)
   endforeach()
 endforeach()
 
+# The cbc backend's tests in test_unit_milp (backend_test.cpp, guarded by HULK_HAVE_CBC).
+# With HULK_WITH_CBC=ON they must not vanish: HULK_EXPECT_CBC makes a test fail without cbc.
+if(TARGET test_unit_milp)
+  if(TARGET hulk::cbc)
+    target_link_libraries(test_unit_milp PRIVATE hulk::cbc)
+  endif()
+  if(HULK_WITH_CBC STREQUAL "ON")
+    target_compile_definitions(test_unit_milp PRIVATE HULK_EXPECT_CBC=1)
+  endif()
+endif()
+
 # Concept static_asserts: compiling is the test.
 file(GLOB _static_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/static/*.cpp")
 if(_static_sources)

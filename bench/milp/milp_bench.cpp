@@ -5,12 +5,25 @@
 //   BM_Simplex/<n>     random dense n x n LP (max c'x, A x <= b, x >= 0, entries in [1, 10])
 //   BM_Knapsack/<n>    0-1 knapsack with n items, weakly correlated weights and values
 //   BM_Assignment/<n>  n x n assignment as a 0-1 program (n^2 binaries, 2n equality rows)
+//   BM_Backends_<family>  hulk vs cbc on one examples/milp_generate family (only when built
+//                      with hulk::cbc); described at its definition below.
 #include <benchmark/benchmark.h>
 
 #include <hulk/milp.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
 #include <random>
+#include <string>
 #include <vector>
+
+#if HULK_HAVE_CBC
+#include <hulk/milp/cbc.hpp>
+
+#include "milp_families.hpp"
+#endif
 
 namespace {
 
@@ -118,3 +131,71 @@ void BM_Assignment(benchmark::State& state) {
 BENCHMARK(BM_Assignment)->Arg(5)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+#if HULK_HAVE_CBC
+// ---- hulk vs cbc, side by side -------------------------------------------------------
+//   BM_Backends_<family>  the same seeded instances of one examples/milp_generate family
+//                         (three seeds, sizes in the family's lower range) solved by both
+//                         backends in every iteration. Counters: `hulk_s` and `cbc_s`,
+//                         wall seconds per pass over the instances (each backend's own
+//                         `time_s`), and `ratio` = hulk_s / cbc_s (below 1: hulk is faster).
+//                         A status or objective disagreement (relative 1e-6) is an error.
+namespace {
+
+void compare_backends(benchmark::State& state, const std::vector<model>& instances) {
+  const dense_solver hulk_solver;
+  const cbc_solver cbc;
+  double hulk_s = 0, cbc_s = 0, passes = 0;
+  for (auto _ : state) {
+    for (const model& m : instances) {
+      const auto h = hulk_solver.solve(m, {});
+      const auto c = cbc.solve(m, {});
+      hulk_s += h.time_s;
+      cbc_s += c.time_s;
+      const bool agree =
+          h.status == c.status &&
+          (h.status != hulk::status::optimal ||
+           std::abs(h.objective - c.objective) <= 1e-6 * std::max(1.0, std::abs(c.objective)));
+      if (!agree) {
+        state.SkipWithError(("backends disagree on " + m.name).c_str());
+        return;
+      }
+    }
+    ++passes;
+  }
+  passes = std::max(passes, 1.0);
+  state.counters["hulk_s"] = hulk_s / passes;
+  state.counters["cbc_s"] = cbc_s / passes;
+  state.counters["ratio"] = cbc_s > 0 ? hulk_s / cbc_s : 0.0;
+  state.counters["instances"] = static_cast<double>(instances.size());
+}
+
+std::vector<model> seeded(const std::function<model(std::uint64_t)>& make) {
+  std::vector<model> out;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) out.push_back(make(seed));
+  return out;
+}
+
+void BM_Backends_lp(benchmark::State& state) {
+  compare_backends(state, seeded([](std::uint64_t s) { return hulk_bench::family_lp(50, 50, s * 1000 + 50); }));
+}
+void BM_Backends_knapsack(benchmark::State& state) {
+  compare_backends(state, seeded([](std::uint64_t s) { return hulk_bench::family_knapsack(50, s * 1000 + 50); }));
+}
+void BM_Backends_mknapsack(benchmark::State& state) {
+  compare_backends(state, seeded([](std::uint64_t s) { return hulk_bench::family_mknapsack(5, 30, s * 1000 + 65); }));
+}
+void BM_Backends_setcover(benchmark::State& state) {
+  compare_backends(state, seeded([](std::uint64_t s) { return hulk_bench::family_setcover(50, 100, 0.08, s * 1000 + 150); }));
+}
+void BM_Backends_assign(benchmark::State& state) {
+  compare_backends(state, seeded([](std::uint64_t s) { return hulk_bench::family_assign(12, 3, 3, s * 1000 + 123); }));
+}
+BENCHMARK(BM_Backends_lp)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Backends_knapsack)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Backends_mknapsack)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Backends_setcover)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Backends_assign)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+#endif  // HULK_HAVE_CBC
