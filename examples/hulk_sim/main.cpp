@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "fleet_run_checker.hpp"
+#include "scenario_facts.hpp"
 #include "scenario_json.hpp"
 #include "svg.hpp"
 
@@ -184,31 +185,6 @@ hulk::fleet::trace_record from_json(const nlohmann::json& j) {
 
 /// What the checker needs to know beyond the trace: the fleet's capabilities and each
 /// released task's proposition and requirement (from the scenario).
-fleet_harness::run_facts facts_of(const hulk::scenario::scenario& spec, const std::vector<hulk::fleet::trace_record>& records) {
-  fleet_harness::run_facts facts;
-  facts.num_actions = spec.actions.size();
-  for (const auto& a : hulk::scenario::initial_fleet(spec)) facts.agents[a.id] = a.caps;
-  for (const auto& r : records) {
-    if (r.what != hulk::fleet::trace_record::kind::mission_released) continue;
-    if (r.mission.index() >= spec.missions.size() || r.names.size() != r.tasks.size())
-      throw std::runtime_error("the trace does not belong to this scenario");
-    const auto& ms = spec.missions[r.mission.index()];
-    for (std::size_t i = 0; i < r.tasks.size(); ++i) {
-      const auto it = std::find_if(ms.tasks.begin(), ms.tasks.end(), [&](const auto& x) { return x.name == r.names[i]; });
-      if (it == ms.tasks.end()) throw std::runtime_error("the trace names a task '" + r.names[i] + "' the scenario lacks");
-      const auto ts = hulk::scenario::make_task_spec(spec, *it);
-      hulk::capacity_vector req;
-      // A task with hidden subtasks is started on its estimate (one agent of its action).
-      for (const auto& sub : ts.subtasks) {
-        const auto n = static_cast<std::uint16_t>(it->kind == hulk::task_kind::static_unknown ? 1 : sub.required);
-        req[sub.action.index()] = std::max(req[sub.action.index()], n);
-      }
-      facts.tasks[r.tasks[i]] = {r.names[i], req};
-    }
-  }
-  return facts;
-}
-
 int report(const std::vector<std::string>& problems) {
   std::cout << "trace_check: " << (problems.empty() ? "ok" : "FAILED") << '\n';
   for (const auto& p : problems) std::cout << "  " << p << '\n';
@@ -337,7 +313,7 @@ int main(int argc, char** argv) {
         ++n;
         if (!line.empty()) records.push_back(from_json(nlohmann::json::parse(line)));
       }
-      return report(fleet_harness::check_run(records, facts_of(spec, records)));
+      return report(fleet_harness::check_run(records, fleet_harness::facts_of(spec, records)));
     } catch (const std::exception& e) {
       std::cerr << "hulk_sim: " << args.verify << ", line " << n << ": " << e.what() << '\n';
       return 2;
@@ -402,7 +378,7 @@ int main(int argc, char** argv) {
     out << hulk_sim::timeline_svg(obs.timeline);
   }
   if (args.check) {
-    if (report(fleet_harness::check_run(obs.records, facts_of(spec, obs.records))) != 0) return 1;
+    if (report(fleet_harness::check_run(obs.records, fleet_harness::facts_of(spec, obs.records))) != 0) return 1;
   }
   if (!m.all_accepted) {
     std::cout << "warning: a mission's executed order was not accepted by its automaton\n";

@@ -30,7 +30,9 @@
 
 #include "hulk/core/error.hpp"
 #include "hulk/core/observer.hpp"
+#include "hulk/core/status.hpp"
 #include "hulk/core/stop.hpp"
+#include "hulk/fleet/concepts.hpp"
 #include "hulk/fleet/coordinator.hpp"
 #include "hulk/fleet/hulk_planner.hpp"
 #include "hulk/scenario/fleet.hpp"
@@ -61,6 +63,7 @@ struct run_metrics {
   std::vector<double> response_times{};  ///< Per mission done, in release order
   double plan_time_mean = 0.0, plan_time_max = 0.0;  ///< s, assignment + formation calls
   std::size_t plan_calls = 0;
+  std::size_t plan_calls_at_limit = 0;  ///< Calls that stopped on their budget (incumbent used)
   double local_plan_time_mean = 0.0, local_plan_time_max = 0.0;  ///< s, local strategy calls
   double travelling = 0.0, waiting = 0.0, executing = 0.0;       ///< time-averaged agents
   /// Per agent type, in `scenario::fleet` order: time-averaged travelling, waiting, executing.
@@ -87,7 +90,9 @@ namespace detail {
 template <class Observer>
 struct forward {
   Observer* user = nullptr;
+  std::size_t* limit_calls = nullptr;  ///< Planning calls that ended on their budget
   void on_trace(const fleet::trace_record& r) {
+    if (r.what == fleet::trace_record::kind::replan && limit_calls != nullptr && is_limit(r.status)) ++*limit_calls;
     if constexpr (requires { user->on_trace(r); }) user->on_trace(r);
   }
   template <class Problem>
@@ -116,19 +121,32 @@ struct forward {
 
 }  // namespace detail
 
-/// Runs `s` (see the file comment). The observer may declare `on_trace(const
-/// fleet::trace_record&)` (every record of the coordinator's trace),
-/// `on_planning_problem(const fleet::planning_problem<>&)` (before every planning call),
-/// `on_release(const
-/// run_view<...>&, const fleet::release_result&)` (after each release), and
-/// `on_progress(const run_view<...>&)` (every `progress_every` simulated seconds, and at the
-/// end). Throws `hulk::invalid_argument` when a mission of `s` cannot be decomposed (a
-/// validated scenario never does).
-template <class Observer = null_observer>
-[[nodiscard]] run_metrics run(const scenario& s, const run_options& opt = {}, Observer&& observer = {}) {
+/// HULK's planner with the scenario's method parameters (horizon, redundancy) and the run's
+/// budgets: the planner `run` uses.
+[[nodiscard]] inline fleet::hulk_planner hulk_planner_for(const scenario& s, const run_options& opt = {}) {
+  fleet::hulk_planner_options po;
+  po.plan.search.horizon = s.method.horizon;
+  po.plan.formation.redundancy = s.method.redundancy;
+  po.node_budget = opt.node_budget;
+  po.time_limit = opt.plan_time_limit;
+  return fleet::hulk_planner(po);
+}
+
+/// Runs `s` with `planner` as the coordinator's fleet planner (HULK's, or a baseline of
+/// hulk::baseline: every method runs the same world, coordinator and local strategies).
+/// The observer may declare `on_trace(const fleet::trace_record&)` (every record of the
+/// coordinator's trace), `on_planning_problem(const fleet::planning_problem<>&)` (before
+/// every planning call), `on_release(const run_view<...>&, const fleet::release_result&)`
+/// (after each release), and `on_progress(const run_view<...>&)` (every `progress_every`
+/// simulated seconds, and at the end). Throws `hulk::invalid_argument` when a mission of `s`
+/// cannot be decomposed (a validated scenario never does).
+template <class Planner, class Observer = null_observer>
+  requires fleet::FleetPlanner<Planner, fleet::planning_problem<>>
+[[nodiscard]] run_metrics run_with(const scenario& s, const run_options& opt, Planner planner,
+                                   Observer&& observer = {}) {
   using world_type = sim::world<saturating_duration, 2>;
   using observer_type = std::remove_reference_t<Observer>;
-  using coordinator_type = fleet::coordinator<2, saturating_duration, straight_line_navigation, void, fleet::hulk_planner,
+  using coordinator_type = fleet::coordinator<2, saturating_duration, straight_line_navigation, void, Planner,
                                               fleet::default_strategies<2>, detail::forward<observer_type>>;
   stopwatch wall;
   const std::uint64_t seed = opt.seed.value_or(s.seed);
@@ -153,12 +171,9 @@ template <class Observer = null_observer>
   fleet::coordinator_options co;
   co.num_actions = s.actions.size();
   co.half_done_fraction = s.method.replan_fraction;
-  fleet::hulk_planner_options po;
-  po.plan.search.horizon = s.method.horizon;
-  po.plan.formation.redundancy = s.method.redundancy;
-  po.node_budget = opt.node_budget;
-  po.time_limit = opt.plan_time_limit;
-  coordinator_type coordinator(ids, co, fleet::hulk_planner(po), {}, {}, detail::forward<observer_type>{&observer});
+  std::size_t limit_calls = 0;
+  coordinator_type coordinator(ids, co, std::move(planner), {},
+                               {}, detail::forward<observer_type>{&observer, &limit_calls});
   // Missions in release order (ties by their order in the scenario).
   const std::vector<double> at = release_times(s);
   std::vector<std::size_t> order(s.missions.size());
@@ -238,6 +253,7 @@ template <class Observer = null_observer>
   m.replans = st.replans;
   m.replans_by_trigger = st.replans_by_trigger;
   m.plan_calls = st.planning.calls;
+  m.plan_calls_at_limit = limit_calls;
   m.plan_time_mean = st.planning.mean();
   m.plan_time_max = st.planning.max;
   m.local_plan_time_mean = st.local_planning.mean();
@@ -262,6 +278,12 @@ template <class Observer = null_observer>
   m.complete = m.tasks_done == m.tasks && released == order.size();
   m.wall_time = wall.elapsed();
   return m;
+}
+
+/// Runs `s` with HULK's method (`hulk_planner_for(s, opt)`); see `run_with`.
+template <class Observer = null_observer>
+[[nodiscard]] run_metrics run(const scenario& s, const run_options& opt = {}, Observer&& observer = {}) {
+  return run_with(s, opt, hulk_planner_for(s, opt), std::forward<Observer>(observer));
 }
 
 }  // namespace hulk::scenario
