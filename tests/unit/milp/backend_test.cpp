@@ -84,9 +84,9 @@ constexpr double feasibility_tolerance = 1e-6;
 constexpr double integrality_tolerance = 1e-6;
 constexpr double objective_tolerance = 1e-6;  // relative to max(1, |objective|)
 
-double slack(double bound) { return feasibility_tolerance * std::max(1.0, std::abs(bound)); }
+[[maybe_unused]] double slack(double bound) { return feasibility_tolerance * std::max(1.0, std::abs(bound)); }
 
-::testing::AssertionResult feasible(const model& m, const Eigen::VectorXd& x) {
+[[maybe_unused]] ::testing::AssertionResult feasible(const model& m, const Eigen::VectorXd& x) {
   if (static_cast<std::size_t>(x.size()) != m.num_cols())
     return ::testing::AssertionFailure() << "x has " << x.size() << " entries for "
                                          << m.num_cols() << " columns";
@@ -152,6 +152,7 @@ void expect_backends_agree(const model& m, const std::string& what) {
 #endif
 
 // ---- seeded instances (portable random numbers: mt19937_64 plus our own conversions) ---
+// Without cbc only the malformed-model case runs, hence the [[maybe_unused]].
 
 class random_source {
  public:
@@ -183,7 +184,7 @@ model knapsack(std::size_t items, std::uint64_t seed) {
   return b.build();
 }
 
-model set_cover(std::size_t elements, std::size_t sets, double density, std::uint64_t seed) {
+[[maybe_unused]] model set_cover(std::size_t elements, std::size_t sets, double density, std::uint64_t seed) {
   random_source rnd(seed);
   model_builder b("set_cover");
   for (std::size_t j = 0; j < sets; ++j)
@@ -206,7 +207,7 @@ model set_cover(std::size_t elements, std::size_t sets, double density, std::uin
 }
 
 /// n x n assignment with n^2 binaries and 2n equality rows.
-model assignment(std::size_t n, std::uint64_t seed) {
+[[maybe_unused]] model assignment(std::size_t n, std::uint64_t seed) {
   random_source rnd(seed);
   model_builder b("assignment");
   std::vector<std::size_t> x;
@@ -228,7 +229,7 @@ model assignment(std::size_t n, std::uint64_t seed) {
 }
 
 /// A dense LP, feasible (an interior point satisfies every row) and bounded (boxed columns).
-model dense_lp(std::size_t rows, std::size_t cols, std::uint64_t seed) {
+[[maybe_unused]] model dense_lp(std::size_t rows, std::size_t cols, std::uint64_t seed) {
   random_source rnd(seed);
   model_builder b("dense_lp");
   std::vector<double> x0(cols);
@@ -256,7 +257,7 @@ model dense_lp(std::size_t rows, std::size_t cols, std::uint64_t seed) {
 }
 
 /// x + y >= 3 with binaries x, y: infeasible, though its LP relaxation bounds are fine.
-model infeasible_milp() {
+[[maybe_unused]] model infeasible_milp() {
   model_builder b("infeasible");
   const auto x = b.add_variable({.lower = 0, .upper = 1, .cost = 1, .integer = true});
   const auto y = b.add_variable({.lower = 0, .upper = 1, .cost = 1, .integer = true});
@@ -265,7 +266,7 @@ model infeasible_milp() {
 }
 
 /// maximize x + y with x - y <= 1, x, y >= 0: unbounded.
-model unbounded_lp() {
+[[maybe_unused]] model unbounded_lp() {
   model_builder b("unbounded", objective_sense::maximize);
   const auto x = b.add_variable({.lower = 0, .upper = infinity, .cost = 1});
   const auto y = b.add_variable({.lower = 0, .upper = infinity, .cost = 1});
@@ -275,7 +276,7 @@ model unbounded_lp() {
 
 /// maximize 5x + 4y + 3z + 100 with 2x + 3y + z <= 5.5, 4x + y + 2z <= 11.2, integer
 /// x, y in [0, 10], z in [-1, 3], continuous or not as asked.
-model maximize_with_offset(bool integers) {
+[[maybe_unused]] model maximize_with_offset(bool integers) {
   model_builder b("offset", objective_sense::maximize);
   const auto x = b.add_variable({.lower = 0, .upper = 10, .cost = 5, .integer = integers});
   const auto y = b.add_variable({.lower = 0, .upper = 10, .cost = 4, .integer = integers});
