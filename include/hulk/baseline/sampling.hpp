@@ -63,8 +63,8 @@
 /// O(A T^2). Budgets are counted in samples so that a replay does not depend on the load.
 /// The default budget (`sampling_options::samples`, 50000) was measured on the project's
 /// 2-core machine (g++ Release) on a random problem of 80 agents and 28 pending tasks of
-/// about 16 subtasks each: 0.46 s per call for SAMP-1, 1.1-1.2 s for SAMP-2 (its draws are
-/// per subtask), about 27000 nodes, some 40 MB (each node holds its agents' row); the test
+/// about 16 subtasks each: 0.34-0.48 s per call for SAMP-1, 0.9-1.2 s for SAMP-2 (its draws
+/// are per subtask; the spread is the shared machine's load), about 27000 nodes, some 40 MB (each node holds its agents' row); the test
 /// PaperSizedProblemWithTheDefaultBudget in tests/unit/baseline/sampling_test.cpp prints
 /// it. Deterministic for the same problem, options and seed.
 
@@ -148,7 +148,7 @@ class sampling_run {
       return out;
     }
     sampling_tree tree(agents_.size(), tasks_.size());
-    tree.reserve(std::min<std::size_t>(opt_.samples, 1u << 20) + 1);
+    tree.reserve(std::min<std::size_t>(opt_.samples, std::size_t{1} << 16) + 1);  // grows past it on demand
     tree.add_root(start_free_);
     sampling_engine rng(opt_.seed);
     stopwatch watch;
