@@ -3,15 +3,16 @@
 # with the file and the line.
 set(_root "${CMAKE_CURRENT_LIST_DIR}/../include/hulk")
 set(_rules
-  "core:ltl,task,milp,team,assign,coordinate,sim,fleet,scenario"
-  "ltl:task,milp,team,assign,coordinate,sim,fleet,scenario"
-  "milp:ltl,task,team,assign,coordinate,sim,fleet,scenario"
-  "task:milp,team,assign,coordinate,sim,fleet,scenario"
-  "team:ltl,assign,coordinate,sim,fleet,scenario"
-  "assign:ltl,coordinate,sim,fleet,scenario"
-  "coordinate:team,assign,sim,fleet,scenario"
-  "sim:team,assign,fleet,scenario"
-  "fleet:sim,scenario")
+  "core:ltl,task,milp,team,assign,coordinate,sim,fleet,scenario,baseline"
+  "ltl:task,milp,team,assign,coordinate,sim,fleet,scenario,baseline"
+  "milp:ltl,task,team,assign,coordinate,sim,fleet,scenario,baseline"
+  "task:milp,team,assign,coordinate,sim,fleet,scenario,baseline"
+  "team:ltl,assign,coordinate,sim,fleet,scenario,baseline"
+  "assign:ltl,coordinate,sim,fleet,scenario,baseline"
+  "coordinate:team,assign,sim,fleet,scenario,baseline"
+  "sim:team,assign,fleet,scenario,baseline"
+  "fleet:sim,scenario,baseline"
+  "baseline:team,sim,scenario")
 set(_bad "")
 foreach(_rule ${_rules})
   string(REPLACE ":" ";" _parts "${_rule}")
