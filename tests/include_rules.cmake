@@ -12,7 +12,9 @@ set(_rules
   "coordinate:team,assign,sim,fleet,scenario,baseline"
   "sim:team,assign,fleet,scenario,baseline"
   "fleet:sim,scenario,baseline"
-  "baseline:team,sim,scenario")
+  # A baseline must not reuse HULK's search or formation (a fair comparison): of assign/ only
+  # the vocabulary and the duration estimate that fleet/problem.hpp brings.
+  "baseline:team,sim,scenario,assign/plan,assign/search,assign/detail,assign/graph_entries")
 set(_bad "")
 foreach(_rule ${_rules})
   string(REPLACE ":" ";" _parts "${_rule}")

@@ -47,7 +47,10 @@ add_test(NAME example_hulk_sim_bad_scenario
 add_test(NAME example_hulk_sim_bad_option
   COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=2 "-DEXPECT_STDERR=--alpha needs a number"
     -P ${_expect} $<TARGET_FILE:hulk_sim> --alpha lots)
-set_tests_properties(example_hulk_sim_paper_seed2 example_hulk_sim_paper_seed3 example_hulk_sim_scale120_alpha0.05
-  example_hulk_sim_scale120_alpha0.1 example_hulk_sim_scale150_alpha0.05 example_hulk_sim_scale150_alpha0.1
+# The larger fleets' runs are labelled long_example: the sanitizer stage skips them (the
+# paper scenario runs there; these run in the Release stage).
+set_tests_properties(example_hulk_sim_scale120_alpha0.05 example_hulk_sim_scale120_alpha0.1
+  example_hulk_sim_scale150_alpha0.05 example_hulk_sim_scale150_alpha0.1 PROPERTIES LABELS "example;long_example")
+set_tests_properties(example_hulk_sim_paper_seed2 example_hulk_sim_paper_seed3
   example_hulk_sim_trace_and_svg example_hulk_sim_missing_file example_hulk_sim_bad_scenario
   example_hulk_sim_bad_option PROPERTIES LABELS "example")

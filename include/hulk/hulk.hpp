@@ -3,6 +3,7 @@
 /// Umbrella header: every hulk module.
 
 #include "hulk/assign.hpp"
+#include "hulk/baseline.hpp"
 #include "hulk/coordinate.hpp"
 #include "hulk/core.hpp"
 #include "hulk/fleet.hpp"
