@@ -55,6 +55,9 @@ inline std::vector<std::string> check_run(const std::vector<hulk::fleet::trace_r
   std::map<hulk::mission_id, mission_info> missions;
   std::map<hulk::task_id, hulk::mission_id> mission_of;
   std::map<hulk::task_id, double> started, finished;
+  // A together group meets at its members' first start: a member reopened later (its
+  // strategy reported infeasible) is redone alone, as the coordinator documents.
+  std::map<hulk::task_id, double> first_started;
   std::map<hulk::task_id, std::vector<hulk::agent_id>> crew_of;  // executing tasks
   std::map<hulk::agent_id, hulk::task_id> busy;                    // agent -> task it executes
   std::map<hulk::agent_id, double> failed_at;
@@ -114,6 +117,7 @@ inline std::vector<std::string> check_run(const std::vector<hulk::fleet::trace_r
                        " finished");
         crew_of[r.task] = r.agents;
         started[r.task] = r.time;
+        first_started.emplace(r.task, r.time);
         break;
       }
       case kind::task_finished:
@@ -140,9 +144,10 @@ inline std::vector<std::string> check_run(const std::vector<hulk::fleet::trace_r
         // Together groups started at one time.
         for (const auto& g : m->second.together)
           for (auto t : g)
-            if (started.count(t) && started.count(g.front()) && std::abs(started[t] - started[g.front()]) > 1e-9)
+            if (first_started.count(t) && first_started.count(g.front()) &&
+                std::abs(first_started[t] - first_started[g.front()]) > 1e-9)
               complain("tasks " + id(t) + " and " + id(g.front()) + " must start together but started at " +
-                       std::to_string(started[t]) + " and " + std::to_string(started[g.front()]));
+                       std::to_string(first_started[t]) + " and " + std::to_string(first_started[g.front()]));
         // Acceptance of the start order by an automaton built here.
         const auto dfa = hulk::ltl::make_mission_automaton(m->second.formula);
         std::set<hulk::task_id> grouped;
@@ -153,10 +158,10 @@ inline std::vector<std::string> check_run(const std::vector<hulk::fleet::trace_r
             grouped.insert(t);
             props.push_back(facts.tasks.at(t).proposition);
           }
-          units.push_back({{started[g.front()], *std::min_element(g.begin(), g.end())}, props});
+          units.push_back({{first_started[g.front()], *std::min_element(g.begin(), g.end())}, props});
         }
         for (auto t : m->second.tasks)
-          if (grouped.count(t) == 0) units.push_back({{started[t], t}, {facts.tasks.at(t).proposition}});
+          if (grouped.count(t) == 0) units.push_back({{first_started[t], t}, {facts.tasks.at(t).proposition}});
         std::sort(units.begin(), units.end());
         std::vector<hulk::ltl::letter> word;
         for (const auto& [key, props] : units) {

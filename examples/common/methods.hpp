@@ -256,7 +256,7 @@ inline std::string fmt(double v, int precision) {
 
 /// Prints one table: a line per series with its paper row under it.
 inline void print_table(std::ostream& out, const std::vector<series>& rows, const std::vector<paper_row>& paper) {
-  out << std::left << std::setw(22) << "method" << std::setw(18) << "resp. time [s]" << std::setw(36)
+  out << std::left << std::setw(28) << "method" << std::setw(18) << "resp. time [s]" << std::setw(36)
       << "plan time mean / max [s]" << std::setw(26) << "T / W / X agents" << std::setw(16) << "success [%]"
       << "budget hits / calls, invalid runs\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -266,13 +266,13 @@ inline void print_table(std::ostream& out, const std::vector<series>& rows, cons
                pmax = summarize(r.get(&M::plan_time_max)), t = summarize(r.get(&M::travelling)),
                w = summarize(r.get(&M::waiting)), x = summarize(r.get(&M::executing)),
                succ = summarize(r.get(&M::success_rate));
-    out << std::left << std::setw(22) << r.label << std::setw(18) << pm(resp, 1) << std::setw(36)
+    out << std::left << std::setw(28) << r.label << std::setw(18) << pm(resp, 1) << std::setw(36)
         << (pm(pmean, 3) + " / " + pm(pmax, 3) + " ") << std::setw(26)
         << (fmt(t.mean, 1) + " / " + fmt(w.mean, 1) + " / " + fmt(x.mean, 1)) << std::setw(16) << pm(succ, 1)
         << r.calls_at_limit() << " / " << r.calls() << ", " << r.invalid() << " of " << r.runs.size() << '\n';
     if (i < paper.size()) {
       const paper_row& p = paper[i];
-      out << std::left << std::setw(22) << ("  paper " + p.label) << std::setw(18) << fmt(p.response, 1)
+      out << std::left << std::setw(28) << ("  paper " + p.label) << std::setw(18) << fmt(p.response, 1)
           << std::setw(36) << (p.plan_text.empty() ? fmt(p.plan_mean, 1) + " / " + fmt(p.plan_max, 1) : p.plan_text)
           << std::setw(26) << (fmt(p.t, 0) + " / " + fmt(p.w, 0) + " / " + fmt(p.x, 0)) << std::setw(16)
           << fmt(p.success, 0) << '\n';

@@ -29,7 +29,8 @@
 ///     start together with it is ready too; then all of them begin at once with one common
 ///     not-before start (the latest arrival of their members at their regions), which their
 ///     strategies respect. Members waiting for the start travel to the task's region.
-///  5. A mission is done when all its tasks are finished; its executed start order is then
+///  5. A mission is done when all its tasks are finished; its executed start order (each
+///     task at its first start: a together member reopened later is redone alone) is then
 ///     checked against its automaton (missions.hpp).
 
 #include <Eigen/Core>
@@ -691,7 +692,7 @@ class coordinator {
     t.expected_end = infinity;
     // The crew: the live members; the strategy sees them for the whole task.
     t.crew = alive_members(t);
-    started_[t.current] = std::max(now_, not_before);
+    started_.emplace(t.current, std::max(now_, not_before));  // the first start: a reopened task is redone alone
     for (agent_id a : t.crew) {
       agents_.at(a).working = id;
       agents_.at(a).sent_to = team_id{};
@@ -743,7 +744,7 @@ class coordinator {
   std::map<team_id, running> running_{};
   std::map<mission_id, mission_record> missions_{};
   std::map<mission_id, ltl::mission_automaton> automata_{};
-  std::map<task_id, time_point> started_{};
+  std::map<task_id, time_point> started_{};  ///< First start of each task (a together group meets there)
   std::map<task_id, std::size_t> estimate_size_{};  ///< Release-time estimate of hidden tasks
   std::optional<trigger> pending_{};
   bool idle_check_ = false;
