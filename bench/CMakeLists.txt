@@ -9,9 +9,13 @@ foreach(_dir ${_bench_dirs})
     get_filename_component(_module "${_dir}" NAME)
     set(_name "bench_${_module}")
     hulk_module_binary(${_name} "${_dir}" "${CMAKE_CURRENT_BINARY_DIR}" benchmark::benchmark benchmark::benchmark_main)
-    # bench_milp's side-by-side hulk vs cbc cases (BM_Backends_*) need hulk::cbc.
-    if(_module STREQUAL "milp" AND TARGET ${_name} AND TARGET hulk::cbc)
-      target_link_libraries(${_name} PRIVATE hulk::cbc)
+    # bench_milp's side-by-side hulk vs cbc cases (BM_Backends_*) need hulk::cbc; their
+    # instances are milp_generate's families (examples/common/milp_families.hpp).
+    if(_module STREQUAL "milp" AND TARGET ${_name})
+      target_include_directories(${_name} PRIVATE "${PROJECT_SOURCE_DIR}/examples/common")
+      if(TARGET hulk::cbc)
+        target_link_libraries(${_name} PRIVATE hulk::cbc)
+      endif()
     endif()
     if(TARGET ${_name} AND HULK_BUILD_TESTS)
       add_test(NAME ${_name}_smoke COMMAND ${_name} --benchmark_min_time=0.001 --benchmark_filter=${HULK_BENCH_SMOKE_FILTER})

@@ -177,19 +177,19 @@ std::vector<model> seeded(const std::function<model(std::uint64_t)>& make) {
 }
 
 void BM_Backends_lp(benchmark::State& state) {
-  compare_backends(state, seeded([](std::uint64_t s) { return hulk_bench::family_lp(50, 50, s * 1000 + 50); }));
+  compare_backends(state, seeded([](std::uint64_t s) { return milp_families::dense_lp(50, 50, s * 1000 + 50); }));
 }
 void BM_Backends_knapsack(benchmark::State& state) {
-  compare_backends(state, seeded([](std::uint64_t s) { return hulk_bench::family_knapsack(50, s * 1000 + 50); }));
+  compare_backends(state, seeded([](std::uint64_t s) { return milp_families::knapsack(50, s * 1000 + 50); }));
 }
 void BM_Backends_mknapsack(benchmark::State& state) {
-  compare_backends(state, seeded([](std::uint64_t s) { return hulk_bench::family_mknapsack(5, 30, s * 1000 + 65); }));
+  compare_backends(state, seeded([](std::uint64_t s) { return milp_families::multi_knapsack(5, 30, s * 1000 + 65); }));
 }
 void BM_Backends_setcover(benchmark::State& state) {
-  compare_backends(state, seeded([](std::uint64_t s) { return hulk_bench::family_setcover(50, 100, 0.08, s * 1000 + 150); }));
+  compare_backends(state, seeded([](std::uint64_t s) { return milp_families::set_cover(50, 100, 0.08, s * 1000 + 150); }));
 }
 void BM_Backends_assign(benchmark::State& state) {
-  compare_backends(state, seeded([](std::uint64_t s) { return hulk_bench::family_assign(12, 3, 3, s * 1000 + 123); }));
+  compare_backends(state, seeded([](std::uint64_t s) { return milp_families::team_assignment(12, 3, 3, s * 1000 + 123); }));
 }
 BENCHMARK(BM_Backends_lp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Backends_knapsack)->Unit(benchmark::kMillisecond);

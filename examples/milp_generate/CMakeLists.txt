@@ -1,4 +1,5 @@
 hulk_example(milp_generate main.cpp)
+target_include_directories(milp_generate PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../common")
 
 # The small members of every family; the fixed seed gives fixed sizes.
 add_test(NAME example_milp_generate_small

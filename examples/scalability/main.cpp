@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
 #include "methods.hpp"
 #include "scenario_json.hpp"
 
@@ -29,11 +30,8 @@ namespace {
 }
 
 double number(const std::string& flag, const char* text, double lo, double hi) {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !(v >= lo && v <= hi))
-    usage(flag + " needs a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text + "'");
-  return v;
+  if (const auto v = cli::number_in(text, lo, hi)) return *v;
+  usage(cli::bad_number(flag, text, lo, hi));
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "coordinator_run.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -553,17 +555,10 @@ TEST(CMilp, ModelSizeOnAPaperSizedReplan) {
 }
 
 // ---------------------------------------------------------------------------------------------
-struct recorder {
-  std::vector<hulk::fleet::trace_record> records;
-  void on_trace(const hulk::fleet::trace_record& r) { records.push_back(r); }
-};
-
 /// Two instances of the paper's mission template (known subtasks) on a 16-agent fleet, run to
 /// the end by the coordinator with the C-MILP planner (a node budget only, so the run does not
 /// depend on the machine's load); the run checker must pass.
 std::vector<std::string> run_with_c_milp(c_milp_level level, unsigned seed, std::size_t& done, std::size_t& total) {
-  using coordinator_t = hulk::fleet::coordinator<2, hulk::saturating_duration, hulk::straight_line_navigation, void,
-                                                 c_milp_planner<>, hulk::fleet::default_strategies<2>, recorder>;
   std::mt19937 rng(seed);
   hulk::sim::world<> w({.seed = seed});
   fleet_harness::run_facts facts;
@@ -574,42 +569,15 @@ std::vector<std::string> run_with_c_milp(c_milp_level level, unsigned seed, std:
     ids.push_back(id);
     facts.agents[id] = caps;
   }
-  hulk::fleet::mission_release<> rel;
-  rel.id = hulk::mission_id{0u};
-  for (int k = 0; k < 2; ++k) {
-    const std::string a = "del_" + std::to_string(k), b = "surv_" + std::to_string(k), c = "cap_" + std::to_string(k);
-    rel.formula += (rel.formula.empty() ? "" : " & ") + ("F(" + a + " & F " + b + ") & (!" + c + " U " + b + ") & F " + c);
-    for (const std::string& name : {a, b, c}) {
-      task t = make_task(rng, pick(rng, 1, 3), 2);
-      t.name = name;
-      rel.tasks.push_back(t);
-    }
-  }
-  coordinator_t co(ids, {}, c_milp_planner<>(c_milp_options{.level = level, .limits = {.node_limit = 200}}));
-  const auto r = co.release(rel, w.now());
-  if (r.status != hulk::status::optimal) return {"release failed: " + r.message};
-  for (const auto& entry : r.tasks) {
-    const auto& t = *std::find_if(rel.tasks.begin(), rel.tasks.end(), [&](const task& x) { return x.name == entry.first; });
-    hulk::task_spec<2> spec;
-    spec.name = t.name;
-    spec.area = t.area;
-    spec.kind = t.kind;
-    spec.subtasks = t.subtasks;
-    w.add_task(entry.second, spec, t.eta);
-    hulk::capacity_vector need;
+  const auto rel = baseline_test::template_mission(2, [&](const std::string&) { return make_task(rng, pick(rng, 1, 3), 2); });
+  auto need = [](const task& t) {
+    hulk::capacity_vector n;
     for (const auto& s : t.subtasks)
-      need[s.action.index()] = std::max<std::uint16_t>(need[s.action.index()], static_cast<std::uint16_t>(s.required));
-    facts.tasks[entry.second] = {t.name, need};
-  }
-  total = r.tasks.size();
-  while (w.now() < 600.0 && !co.all_missions_over()) {
-    const auto cmd = co.update(w);
-    for (const auto& assignment : cmd.assignments) w.assign(assignment.first, assignment.second);
-    for (const auto& p : cmd.plans) w.set_plan(p.agent, p.entries);
-    (void)w.step();
-  }
-  done = co.statistics().tasks_finished;
-  return fleet_harness::check_run(co.observer().records, facts);
+      n[s.action.index()] = std::max<std::uint16_t>(n[s.action.index()], static_cast<std::uint16_t>(s.required));
+    return n;
+  };
+  return baseline_test::run_mission(c_milp_planner<>(c_milp_options{.level = level, .limits = {.node_limit = 200}}), w,
+                                    ids, facts, rel, need, done, total);
 }
 
 TEST(CMilp, DrivesTheCoordinatorThroughAValidRun) {

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "coordinator_run.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -438,18 +440,11 @@ TEST(SamplingPlanner, PaperSizedProblemWithTheDefaultBudget) {
   }
 }
 
-struct recorder {
-  std::vector<hulk::fleet::trace_record> records;
-  void on_trace(const hulk::fleet::trace_record& r) { records.push_back(r); }
-};
-
 /// One mission of the paper's template (deliver, then survey, capture after the survey) per
 /// instance, on a 16-agent fleet, run to its end by the coordinator with the sampler as its
 /// planner; the run checker (capacity, ordering, non-preemption, acceptance) must pass.
 std::vector<std::string> run_with_sampler(sampling_level level, std::uint64_t seed, std::size_t& done,
                                           std::size_t& total) {
-  using coordinator_t = hulk::fleet::coordinator<2, hulk::saturating_duration, hulk::straight_line_navigation, void,
-                                                 sampling_planner, hulk::fleet::default_strategies<2>, recorder>;
   draws d(seed);
   hulk::sim::world<> w({.seed = seed});
   fleet_harness::run_facts facts;
@@ -460,41 +455,15 @@ std::vector<std::string> run_with_sampler(sampling_level level, std::uint64_t se
     ids.push_back(id);
     facts.agents[id] = caps;
   }
-  hulk::fleet::mission_release<> rel;
-  rel.id = hulk::mission_id{0u};
-  for (int k = 0; k < 2; ++k) {
-    const std::string a = "del_" + std::to_string(k), b = "surv_" + std::to_string(k), c = "cap_" + std::to_string(k);
-    rel.formula += (rel.formula.empty() ? "" : " & ") + ("F(" + a + " & F " + b + ") & (!" + c + " U " + b + ") & F " + c);
-    for (const std::string& name : {a, b, c}) {
-      task t = make_task(d, d.pick(1, 3), 2);
-      t.name = name;
-      t.kind = hulk::task_kind::static_known;
-      t.estimated_subtasks = 0;
-      rel.tasks.push_back(t);
-    }
-  }
-  coordinator_t co(ids, {}, sampling_planner({.level = level, .samples = 2000, .seed = seed}));
-  const auto r = co.release(rel, w.now());
-  if (r.status != hulk::status::optimal) return {"release failed: " + r.message};
-  for (const auto& entry : r.tasks) {
-    const auto& t = *std::find_if(rel.tasks.begin(), rel.tasks.end(), [&](const task& x) { return x.name == entry.first; });
-    hulk::task_spec<2> spec;
-    spec.name = t.name;
-    spec.area = t.area;
-    spec.kind = t.kind;
-    spec.subtasks = t.subtasks;
-    w.add_task(entry.second, spec, t.eta);
-    facts.tasks[entry.second] = {t.name, visible_need(t, sampling_level::tasks)};
-  }
-  total = r.tasks.size();
-  while (w.now() < 600.0 && !co.all_missions_over()) {
-    const auto cmd = co.update(w);
-    for (const auto& assignment : cmd.assignments) w.assign(assignment.first, assignment.second);
-    for (const auto& p : cmd.plans) w.set_plan(p.agent, p.entries);
-    (void)w.step();
-  }
-  done = co.statistics().tasks_finished;
-  return fleet_harness::check_run(co.observer().records, facts);
+  const auto rel = baseline_test::template_mission(2, [&](const std::string&) {
+    task t = make_task(d, d.pick(1, 3), 2);
+    t.kind = hulk::task_kind::static_known;
+    t.estimated_subtasks = 0;
+    return t;
+  });
+  return baseline_test::run_mission(sampling_planner({.level = level, .samples = 2000, .seed = seed}), w, ids, facts,
+                                    rel, [](const task& t) { return visible_need(t, sampling_level::tasks); }, done,
+                                    total);
 }
 
 TEST(SamplingPlanner, DrivesTheCoordinatorThroughAValidRun) {
