@@ -40,22 +40,10 @@ namespace hulk::scenario {
 namespace json_detail {
 
 using json = nlohmann::json;
-/// `base.key` (or `key` at the top): the paths validate() uses too.
-[[nodiscard]] inline std::string field(std::string_view base, std::string_view key) {
-  std::string out(base);
-  if (!out.empty()) out.push_back('.');
-  out.append(key);
-  return out;
-}
-
-/// `base[i]`.
-[[nodiscard]] inline std::string element(std::string_view base, std::size_t i) {
-  std::string out(base);
-  out.push_back('[');
-  out.append(std::to_string(i));
-  out.push_back(']');
-  return out;
-}
+// Field paths (`base.key`, `base[i]`) are validate()'s own, so that the reader's errors and
+// the validator's name a field the same way.
+using hulk::scenario::detail::element;
+using hulk::scenario::detail::field;
 
 [[nodiscard]] inline std::string type_name(const json& v) {
   switch (v.type()) {

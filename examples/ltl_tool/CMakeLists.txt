@@ -1,6 +1,6 @@
 hulk_example(ltl_tool main.cpp)
 
-set(_check "${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake")
+set(_check "${CMAKE_CURRENT_SOURCE_DIR}/../common/check_run.cmake")
 set(_template "F(del & F surv) & (!cap U surv)")
 set(_first_mission
   "F(del_1 & F surv_1) & (!cap_1 U surv_1) & F cap_1 & F(del_2 & F surv_2) & (!cap_2 U surv_2) & F cap_2 & F(del_3 & F surv_3) & (!cap_3 U surv_3) & F(del_3 & surv_1)")

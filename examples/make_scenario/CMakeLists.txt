@@ -5,7 +5,7 @@ target_link_libraries(make_scenario PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(make_scenario PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../common")
 
 set(_tool $<TARGET_FILE:make_scenario>)
-set(_check "${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake")
+set(_check "${CMAKE_CURRENT_SOURCE_DIR}/../common/check_run.cmake")
 set(_bad "${CMAKE_CURRENT_SOURCE_DIR}/bad")
 set(_scenarios "${CMAKE_CURRENT_SOURCE_DIR}/../scenarios")
 set(_scratch "${CMAKE_CURRENT_BINARY_DIR}/scratch")

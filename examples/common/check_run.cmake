@@ -1,6 +1,6 @@
-# Runs a program and checks its exit code and output. Usage:
+# Runs a program and checks its exit code and output (ltl_tool, make_scenario). Usage:
 #   cmake -DEXIT=<code> [-DOUT=<regex>] [-DERR=<regex>] -P check_run.cmake <program> [args...]
-# With EXIT=2 stderr must be exactly one line.
+# With EXIT=2 stderr must also be exactly one line.
 set(_args)
 set(_collect FALSE)
 math(EXPR _last "${CMAKE_ARGC} - 1")
