@@ -18,6 +18,7 @@ option(HULK_BUILD_BENCHMARKS "Build hulk's benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(HULK_BUILD_PACKAGE_TESTS "Add the find_package/add_subdirectory consumer tests" ${PROJECT_IS_TOP_LEVEL})
 option(HULK_SANITIZE "Build tests, examples and benchmarks with ASan + UBSan" OFF)
 option(HULK_INSTALL "Generate hulk's install rules" ${PROJECT_IS_TOP_LEVEL})
+option(HULK_BUILD_FUZZERS "Build hulk's libFuzzer targets (clang++ only; see fuzz/)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED)
@@ -42,7 +43,7 @@ include(cmake/hulk_cbc.cmake)
 
 # ---------------------------------------------------------------------------------------
 # Development targets (not exported).
-if(HULK_BUILD_TESTS OR HULK_BUILD_EXAMPLES OR HULK_BUILD_BENCHMARKS)
+if(HULK_BUILD_TESTS OR HULK_BUILD_EXAMPLES OR HULK_BUILD_BENCHMARKS OR HULK_BUILD_FUZZERS)
   include(cmake/hulk_dev.cmake)
 endif()
 
@@ -58,6 +59,10 @@ if(HULK_BUILD_EXAMPLES)
 endif()
 if(HULK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(HULK_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 
 # ---------------------------------------------------------------------------------------
