@@ -71,3 +71,4 @@ endif()
 # The module graph's include rules (one-way dependencies).
 add_test(NAME include_rules COMMAND ${CMAKE_COMMAND} -P "${CMAKE_CURRENT_SOURCE_DIR}/include_rules.cmake")
 set_tests_properties(include_rules PROPERTIES LABELS "static")
+add_subdirectory(catalogue)

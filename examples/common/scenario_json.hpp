@@ -10,8 +10,10 @@
 //
 // Reading is strict. Syntax errors, duplicate keys, unknown keys, values of the wrong type
 // and missing required keys throw hulk::invalid_argument ("<file>: <path>: <what>"; a
-// syntax error gives its line and column), and so does any problem hulk::scenario::validate
-// finds. The scenario is parsed into a temporary and returned whole: nothing is half-loaded.
+// syntax error or a number too large for a double gives its line and column, and bytes
+// that are not printable ASCII are quoted as \xNN), and so does any problem
+// hulk::scenario::validate finds. No other exception leaves the reader but std::bad_alloc.
+// The scenario is parsed into a temporary and returned whole: nothing is half-loaded.
 // Writing validates first, so that a written file always reads back, equal to what was
 // written (numbers are printed with enough digits to round-trip).
 
@@ -19,6 +21,7 @@
 
 #include <Eigen/Core>
 
+#include <cctype>
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
@@ -294,6 +297,69 @@ inline scenario read_root(const json& v) {
   return s;
 }
 
+/// `text` with bytes outside printable ASCII written as \xNN, so that an error message quoting
+/// a file's bytes stays one printable line.
+[[nodiscard]] inline std::string printable(std::string_view text) {
+  static constexpr char hex[] = "0123456789ABCDEF";
+  std::string out;
+  for (const char c : text) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b >= 0x20 && b < 0x7f) {
+      out.push_back(c);
+    } else {
+      out.append("\\x");
+      out.push_back(hex[b >> 4]);
+      out.push_back(hex[b & 0xf]);
+    }
+  }
+  return out;
+}
+
+/// " (JSON has no NaN or Infinity ...)" when the byte nlohmann stopped at (1-based `byte`)
+/// ends one of the non-JSON number spellings that other writers produce; "" otherwise.
+[[nodiscard]] inline std::string non_json_number_hint(std::string_view text, std::size_t byte) {
+  if (byte == 0 || byte > text.size()) return {};
+  std::size_t start = byte - 1;
+  while (start > 0 && (std::isalpha(static_cast<unsigned char>(text[start - 1])) != 0 ||
+                       text[start - 1] == '-'))
+    --start;
+  std::string_view word = text.substr(start);
+  if (!word.empty() && word.front() == '-') word.remove_prefix(1);
+  for (const std::string_view w : {"NaN", "nan", "Infinity", "inf"})
+    if (word.substr(0, w.size()) == w)
+      return " (JSON has no NaN or Infinity: write a finite number)";
+  return {};
+}
+
+/// "line L, column C: " of the first occurrence of the number `token` outside strings; ""
+/// when it cannot be found.
+[[nodiscard]] inline std::string number_position(std::string_view text, std::string_view token) {
+  std::size_t line = 1, column = 1;
+  bool in_string = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (in_string) {
+      if (c == '\\') {
+        ++k;
+        ++column;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (text.substr(k, token.size()) == token) {
+      return "line " + std::to_string(line) + ", column " + std::to_string(column) + ": ";
+    }
+    if (k < text.size() && text[k] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {};
+}
+
 /// Parses JSON text; duplicate keys and syntax errors throw hulk::invalid_argument.
 inline json parse_json(std::string_view text) {
   struct frame {
@@ -348,7 +414,21 @@ inline json parse_json(std::string_view text) {
     if (const auto at = what.find(marker); at != std::string_view::npos)
       what.remove_prefix(at + marker.size());
     std::string message = "not valid JSON: ";
-    message.append(what);
+    message.append(printable(what));
+    message.append(non_json_number_hint(text, e.byte));
+    throw invalid_argument(message);
+  } catch (const json::out_of_range& e) {
+    // nlohmann reports "number overflow parsing '1e999'" without a position: find it.
+    std::string_view what = e.what();
+    const std::string_view marker = "number overflow parsing '";
+    const auto at = what.find(marker);
+    if (at == std::string_view::npos) throw invalid_argument("not valid JSON: " + printable(what));
+    std::string_view number = what.substr(at + marker.size());
+    if (!number.empty() && number.back() == '\'') number.remove_suffix(1);
+    std::string message = "not valid JSON: ";
+    message.append(number_position(text, number));
+    message.append(printable(number));
+    message.append(" is too large for a double (the largest is about 1.8e308)");
     throw invalid_argument(message);
   }
 }

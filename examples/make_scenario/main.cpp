@@ -11,8 +11,11 @@
 //       writes down).
 //   make_scenario --check FILE [--out FILE2]
 //       Reads and validates FILE and prints its counts (tasks, subtasks, agents by type,
-//       missions with release times); also checks that writing it and reading it back gives
-//       the same scenario. With --out, writes it back (in canonical form) to FILE2.
+//       missions with release times); also decomposes each mission's formula as the
+//       coordinator does at its release (hulk::fleet::decompose), so that a mission no order
+//       of tasks can satisfy (its formula orders two tasks each before the other, say) is
+//       reported before a run, and checks that writing it and reading it back gives the same
+//       scenario. With --out, writes it back (in canonical form) to FILE2.
 //   make_scenario --closest-subtasks J [--seeds FIRST:LAST] [--paired-first P]
 //                 [--agents N] [--missions M] [--tasks T]
 //       Prints the first seed in FIRST..LAST (default 1:100000) whose scenario has a subtask
@@ -21,8 +24,8 @@
 //       were chosen (docs/scenario.md).
 //
 // Exit code: 0 on success, 2 for bad arguments or a bad file (one line on stderr naming the
-// file, the field and what is wrong), 1 when a check finds that a round trip changed the
-// scenario.
+// file, the field and what is wrong) and when memory runs out, 1 when a check finds that a
+// round trip changed the scenario.
 
 #include <charconv>
 #include <cstddef>
@@ -32,6 +35,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <new>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -40,6 +44,8 @@
 #include <vector>
 
 #include "hulk/core/error.hpp"
+#include "hulk/core/status.hpp"
+#include "hulk/fleet/missions.hpp"
 #include "hulk/scenario.hpp"
 #include "scenario_json.hpp"
 
@@ -182,9 +188,21 @@ std::string tasks_by_label(const hulk::scenario::scenario& s) {
   return out;
 }
 
+/// Throws hulk::invalid_argument naming the first mission whose formula the coordinator
+/// could not decompose into tasks (no sound poset, an automaton past the state limit).
+void check_decompositions(const std::string& file, const hulk::scenario::scenario& s) {
+  for (std::size_t i = 0; i < s.missions.size(); ++i) {
+    const hulk::fleet::decomposition d = hulk::fleet::decompose(s.missions[i].formula);
+    if (d.status == hulk::status::optimal) continue;
+    throw hulk::invalid_argument(file + ": missions[" + std::to_string(i) +
+                                 "].formula: cannot be planned: " + d.message);
+  }
+}
+
 int check(const std::string& file, const std::optional<std::string>& out) {
   using namespace hulk::scenario;
   const scenario s = read_scenario(file);
+  check_decompositions(file, s);
   const scenario_counts c = counts(s);
   std::cout << "name: " << s.name << '\n';
   if (!s.generated_by.empty()) std::cout << "generated_by: " << s.generated_by << '\n';
@@ -280,6 +298,8 @@ int main(int argc, char** argv) {
     std::cerr << "make_scenario: " << e.message << "; " << usage << '\n';
   } catch (const hulk::error& e) {
     std::cerr << "make_scenario: " << e.what() << '\n';
+  } catch (const std::bad_alloc&) {
+    std::cerr << "make_scenario: out of memory (the input or the requested scenario is too large)\n";
   } catch (const std::exception& e) {
     std::cerr << "make_scenario: " << e.what() << '\n';
   }

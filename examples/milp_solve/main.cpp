@@ -13,8 +13,10 @@
 // maximizing), and nan when a limit stopped the search before any incumbent.
 //
 // Exit code: 0 when the model was solved to optimality, 1 when it is infeasible or
-// unbounded or the search stopped (limit, numerical trouble), 2 for bad arguments or a bad
-// file (one line on stderr).
+// unbounded or the search stopped (limit, numerical trouble), 2 for bad arguments, a bad
+// file or a model too large for memory (one line on stderr: "milp_solve: FILE: line L,
+// column C: what is wrong" for a malformed file, "milp_solve: FILE: invalid model: ..." for
+// one that reads but cannot be solved as given).
 
 #include <charconv>
 #include <cmath>
@@ -23,6 +25,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <new>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -101,19 +104,22 @@ int main(int argc, char** argv) {
   if (!args) return exit_bad_input;
 
   hulk::milp::model m;
+  hulk::milp::solve_result r;
   try {
     m = hulk::milp::read_mps_file(args->file);
+    r = args->time_limit ? hulk::milp::solve(m, {}, hulk::time_limit(*args->time_limit))
+                         : hulk::milp::solve(m);
   } catch (const hulk::error& e) {
     std::cerr << "milp_solve: " << args->file << ": " << e.what() << '\n';
     return exit_bad_input;
-  } catch (const std::exception& e) {  // e.g. std::bad_alloc on a huge model.
+  } catch (const std::bad_alloc&) {
+    std::cerr << "milp_solve: " << args->file << ": out of memory (" << m.num_rows() << " rows, "
+              << m.num_cols() << " columns read)\n";
+    return exit_bad_input;
+  } catch (const std::exception& e) {
     std::cerr << "milp_solve: " << args->file << ": " << e.what() << '\n';
     return exit_bad_input;
   }
-
-  const hulk::milp::solve_result r =
-      args->time_limit ? hulk::milp::solve(m, {}, hulk::time_limit(*args->time_limit))
-                       : hulk::milp::solve(m);
   if (r.status == hulk::status::invalid_input) {
     std::cerr << "milp_solve: " << args->file << ": invalid model: " << r.message << '\n';
     return exit_bad_input;

@@ -9,17 +9,19 @@
 ///  1. `name` is not empty; `actions` are non-empty, distinct and at most `max_actions`;
 ///     one positive `base_durations` entry per action; `duration_floor` in [0, 1].
 ///  2. `world`: width, height, dt, time limit, sensing and capture radii positive; dwell,
-///     target speed and heading noise non-negative.
+///     target speed and heading noise non-negative; `time_limit / dt` at most `max_steps`.
 ///  3. `fleet`: at least one type; names non-empty and distinct; actions known, distinct,
-///     at least one; speed and count positive. `bases`: at least one, inside the map.
+///     at least one; speed and count positive; at most `max_agents` agents in all. `bases`:
+///     at least one, inside the map.
 ///  4. `releases` (mean, sd, min_gap, resolution) and `method` (horizon >= 1,
 ///     replan_fraction and alpha in [0, 1], redundancy >= 0, failure_window > 0).
 ///  5. Missions, at least one: names non-empty and distinct; a given release finite and
 ///     >= 0; the formula parses and is syntactically co-safe (hulk::ltl); at least one task;
 ///     per task: name a proposition (`[a-z_][a-z0-9_]*`), unique in the scenario and used
 ///     in the mission's formula; label non-empty; radius positive; the region inside the
-///     map; at least one subtask, each with n_j >= 1, a known action and its location
-///     inside the region. Every proposition of the formula names a task of the mission.
+///     map; at least one subtask, each with n_j >= 1, a known action, at most as many
+///     agents as the fleet has that can perform the action, and its location inside the
+///     region. Every proposition of the formula names a task of the mission.
 /// Every number must be finite. Containment allows `tolerance`.
 
 #include <Eigen/Core>
@@ -43,6 +45,12 @@ namespace hulk::scenario {
 
 struct validation_options {
   double tolerance = 1e-9;  ///< m: how far a point may lie outside a region or the map
+  /// Agents in the whole fleet (ours): far beyond the paper's 150, small enough that a
+  /// mistyped count is reported here instead of as an allocation failure in a run.
+  std::size_t max_agents = 1'000'000;
+  /// Steps `world.time_limit / world.dt` of a run (ours; the paper's setting takes 6000), so
+  /// that a mistyped dt is reported here instead of as a run that never ends.
+  double max_steps = 1e7;
 };
 
 namespace detail {
@@ -181,10 +189,16 @@ class validator {
     non_negative("world.capture_dwell", w.capture_dwell);
     non_negative("world.target_speed", w.target_speed);
     non_negative("world.target_heading_noise", w.target_heading_noise);
+    if (!(w.time_limit / w.dt <= opt_.max_steps))
+      fail("world.dt", "a step of " + number_text(w.dt) + " s gives " +
+                           number_text(w.time_limit / w.dt) + " steps in world.time_limit " +
+                           number_text(w.time_limit) + " s, more than the " +
+                           number_text(opt_.max_steps) + " a run may take");
   }
 
-  void check_fleet() const {
+  void check_fleet() {
     if (s_.fleet.empty()) fail("fleet", "must hold at least one agent type");
+    std::size_t agents = 0;
     for (std::size_t k = 0; k < s_.fleet.size(); ++k) {
       const agent_type& t = s_.fleet[k];
       const std::string path = element("fleet", k);
@@ -204,7 +218,30 @@ class validator {
       }
       positive(field(path, "speed"), t.speed);
       if (t.count < 1) fail(field(path, "count"), "must be >= 1");
+      if (t.count > opt_.max_agents - agents)
+        fail(field(path, "count"),
+             std::to_string(t.count) + " agents bring the fleet above the " +
+                 std::to_string(opt_.max_agents) + " agents hulk accepts");
+      agents += t.count;
+      for (const std::string& a : t.actions) capable_[a] += t.count;
     }
+  }
+
+  /// "the fleet has 6 (B 3, C 3)" or "no agent type of the fleet performs it".
+  [[nodiscard]] std::string capable_text(const std::string& action) const {
+    std::string out;
+    for (const agent_type& t : s_.fleet) {
+      bool performs = false;
+      for (const std::string& a : t.actions) performs = performs || a == action;
+      if (!performs) continue;
+      out.append(out.empty() ? " (" : ", ");
+      out.append(t.name);
+      out.push_back(' ');
+      out.append(std::to_string(t.count));
+    }
+    if (out.empty()) return "no agent type of the fleet performs it";
+    const auto it = capable_.find(action);
+    return "the fleet has " + std::to_string(it == capable_.end() ? 0 : it->second) + out + ")";
   }
 
   void check_bases() const {
@@ -288,6 +325,11 @@ class validator {
       if (j.required < 1) fail(field(sub, "required"), "must be >= 1");
       if (!known_action(j.action))
         fail(field(sub, "action"), "unknown action '" + j.action + "' (not in actions)");
+      const auto capable = capable_.find(j.action);
+      if (capable == capable_.end() || j.required > capable->second)
+        fail(field(sub, "required"), "needs " + std::to_string(j.required) +
+                                         " agents that can perform '" + j.action + "'; " +
+                                         capable_text(j.action));
       const std::string location = field(sub, "location");
       finite_point(location, j.location);
       if ((j.location - t.center).norm() > t.radius + opt_.tolerance)
@@ -299,6 +341,7 @@ class validator {
   const scenario& s_;
   const validation_options& opt_;
   std::unordered_map<std::string, std::string> task_paths_{};  // task name -> its path
+  std::unordered_map<std::string, std::size_t> capable_{};     // action -> agents performing it
 };
 
 }  // namespace detail

@@ -124,11 +124,23 @@ class mps_parser {
   }
 
   // Built by appends: `"'" + std::string(s) + "'"` trips g++ 12's false -Wrestrict at -O3.
+  // Bytes outside printable ASCII are written as \xNN, so that a message quoting a binary
+  // file stays one printable line.
   static std::string quoted(std::string_view s) {
+    static constexpr char hex[] = "0123456789ABCDEF";
     std::string q;
     q.reserve(s.size() + 2);
     q.push_back('\'');
-    q.append(s);
+    for (const char c : s) {
+      const auto b = static_cast<unsigned char>(c);
+      if (b >= 0x20 && b < 0x7f) {
+        q.push_back(c);
+      } else {
+        q.append("\\x");
+        q.push_back(hex[b >> 4]);
+        q.push_back(hex[b & 0xf]);
+      }
+    }
     q.push_back('\'');
     return q;
   }
@@ -383,7 +395,7 @@ class mps_parser {
     else if (type == "INTEND")
       in_integer_block_ = false;
     else
-      fail("unknown MARKER type " + quoted(shown) + " (expected 'INTORG' or 'INTEND')", shown);
+      fail("unknown MARKER type " + quoted(type) + " (expected 'INTORG' or 'INTEND')", shown);
   }
 
   void columns_line() {
@@ -409,7 +421,9 @@ class mps_parser {
       const row_ref& r = find_row(tok_[p], "COLUMNS");
       const double v = number(tok_[p + 1], "coefficient");
       if (!std::isfinite(v))
-        fail("the coefficient of row " + quoted(tok_[p]) + " is infinite", tok_[p + 1]);
+        fail("the coefficient of row " + quoted(tok_[p]) + " is infinite (" +
+                 quoted(tok_[p + 1]) + "; magnitudes of 1e30 or more mean infinity)",
+             tok_[p + 1]);
       switch (r.kind) {
         case row_kind::objective:
           if (cols_[j].has_cost)

@@ -1,0 +1,9 @@
+NAME          demo
+ROWS
+ N  cost
+ L  c1
+COLUMNS
+    x  cost  1  c1  1.5x
+RHS
+    RHS  c1  4
+ENDATA

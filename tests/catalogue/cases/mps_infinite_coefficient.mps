@@ -1,0 +1,9 @@
+NAME          demo
+ROWS
+ N  cost
+ L  c1
+COLUMNS
+    x  cost  1  c1  inf
+RHS
+    RHS  c1  4
+ENDATA

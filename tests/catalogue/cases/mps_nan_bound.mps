@@ -1,0 +1,11 @@
+NAME          demo
+ROWS
+ N  cost
+ L  c1
+COLUMNS
+    x  cost  1  c1  1
+RHS
+    RHS  c1  4
+BOUNDS
+ UP BND  x  nan
+ENDATA
