@@ -94,6 +94,7 @@ struct mission_record {
   time_point released = 0.0;
   time_point done = infinity;  ///< When its last task finished
   bool failed = false;
+  std::string failure_reason{};  ///< Why it failed: the reason of its first failed task
   bool accepted = false;       ///< The executed start order was accepted (set when done)
   std::vector<task_id> tasks{};
 };
@@ -437,6 +438,9 @@ class coordinator {
     const auto state = graph_.mission_state(m);
     if (state == task::mission_status::failed) {
       rec.failed = true;
+      for (task_id t : rec.tasks)
+        if (rec.failure_reason.empty() && graph_.state(t) == task::task_state::failed)
+          rec.failure_reason = "task '" + graph_.payload(t).name + "': " + graph_.failure_reason(t);
       return;
     }
     if (state != task::mission_status::finished || rec.done < infinity) return;

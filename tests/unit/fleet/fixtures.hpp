@@ -6,7 +6,11 @@
 #include <hulk/sim.hpp>
 
 #include <cmath>
+#include <functional>
+#include <map>
 #include <random>
+#include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,7 +39,23 @@ struct scenario_options {
   double release_gap = 25.0;  ///< s between releases
   double alpha = 0.0;         ///< Failure probability per agent (within the first 120 s)
   double time_limit = 400.0;
+  /// Every k-th mission (k > 0: missions k-1, 2k-1, ...) is F(del_i & F cap_i): it needs no
+  /// perception, so it stays satisfiable when every perception-capable agent fails.
+  int without_perception_every = 0;
 };
+
+/// What a fault pattern sees after each world step (and may act on): it schedules failures
+/// in the world and may release the next mission now.
+struct step_context {
+  world_t& world;
+  const std::vector<hulk::fleet::trace_record>& trace;  ///< The coordinator's trace so far
+  std::size_t first_new = 0;                             ///< First record since the last step
+  std::span<const hulk::sim::world_event> events;        ///< The world's last step
+  bool release_next_now = false;                         ///< Set: release the next mission now
+  /// Fails `a` within the next step (it stops for good at its start).
+  void fail(hulk::agent_id a) const { world.schedule_failure(a, world.now()); }
+};
+using step_hook = std::function<void(step_context&)>;
 
 struct run {
   std::vector<hulk::fleet::mission_release<>> missions;
@@ -47,6 +67,12 @@ struct run {
   std::size_t missions_done = 0, missions_total = 0, tasks_done = 0, tasks_total = 0;
   double end_time = 0.0;
   hulk::fleet::coordinator_statistics stats;
+  std::map<hulk::mission_id, bool> needs_perception;  ///< Per mission
+  std::map<hulk::mission_id, hulk::fleet::mission_record> records;  ///< The coordinator's, at the end
+  bool all_over = false;          ///< The coordinator said every mission is over
+  std::size_t released = 0;       ///< Missions released
+  /// Commands the coordinator gave an agent after it was told of the agent's failure.
+  std::vector<std::string> commands_to_failed;
 };
 
 inline hulk::capability_set type_caps(int type) {
@@ -58,7 +84,7 @@ inline hulk::capability_set type_caps(int type) {
 }
 
 /// Runs a seeded scenario to its end (every mission over, or the time limit).
-inline run run_scenario(const scenario_options& o) {
+inline run run_scenario(const scenario_options& o, const step_hook& hook = {}) {
   std::mt19937 rng(o.seed);
   auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(rng() % 1000000) / 1e6); };
   auto pick = [&](int lo, int hi) { return lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1)); };
@@ -104,6 +130,18 @@ inline run run_scenario(const scenario_options& o) {
     hulk::fleet::mission_release<> rel;
     rel.id = hulk::mission_id{static_cast<unsigned>(m)};
     std::vector<int> inst;
+    if (o.without_perception_every > 0 && (m + 1) % o.without_perception_every == 0) {
+      const int i = next++;
+      const std::string d = "del_" + std::to_string(i), c = "cap_" + std::to_string(i);
+      rel.formula = "F(" + d + " & F " + c + ")";
+      rel.tasks.push_back(make_task(d, 0));
+      rel.tasks.push_back(make_task(c, 2));
+      out.needs_perception[rel.id] = false;
+      out.missions.push_back(rel);
+      out.release_at.push_back(m * o.release_gap);
+      continue;
+    }
+    out.needs_perception[rel.id] = true;
     for (int k = 0; k < o.instances; ++k) {
       const int i = next++;
       const std::string d = "del_" + std::to_string(i), s = "surv_" + std::to_string(i), c = "cap_" + std::to_string(i);
@@ -120,8 +158,13 @@ inline run run_scenario(const scenario_options& o) {
   }
   coordinator_t co(ids);
   std::size_t released = 0;
+  bool release_now = false;
+  std::set<hulk::agent_id> reported_failed;  // failures the coordinator was told of
+  std::span<const hulk::sim::world_event> last;
+  std::size_t seen = 0;  // trace records the hook has seen
   while (w.now() < o.time_limit) {
-    while (released < out.missions.size() && out.release_at[released] <= w.now() + 1e-9) {
+    while (released < out.missions.size() && (release_now || out.release_at[released] <= w.now() + 1e-9)) {
+      release_now = false;
       const auto& m = out.missions[released];
       const auto r = co.release(m, w.now());
       if (r.status != hulk::status::optimal) throw std::runtime_error("release failed: " + r.message);
@@ -142,15 +185,37 @@ inline run run_scenario(const scenario_options& o) {
       }
       ++released;
     }
+    for (const auto& e : last)
+      if (e.event.kind == hulk::coordinate::event_kind::agent_failed) reported_failed.insert(e.event.agent);
     const auto cmd = co.update(w);
-    for (const auto& [agent, task] : cmd.assignments) w.assign(agent, task);
-    for (const auto& p : cmd.plans) w.set_plan(p.agent, p.entries);
+    for (const auto& [agent, task] : cmd.assignments) {
+      if (reported_failed.count(agent) != 0 && task.valid())
+        out.commands_to_failed.push_back("failed agent " + std::to_string(agent.value()) + " assigned to task " +
+                                         std::to_string(task.value()) + " at t=" + std::to_string(w.now()));
+      w.assign(agent, task);
+    }
+    for (const auto& p : cmd.plans) {
+      if (reported_failed.count(p.agent) != 0 && !p.entries.empty())
+        out.commands_to_failed.push_back("failed agent " + std::to_string(p.agent.value()) + " given a plan at t=" +
+                                         std::to_string(w.now()));
+      w.set_plan(p.agent, p.entries);
+    }
     if (released == out.missions.size() && co.all_missions_over()) break;
-    for (const auto& e : w.step()) {
+    last = w.step();
+    for (const auto& e : last) {
       out.world_events.push_back(e);
       out.world_event_times.push_back(w.now());
     }
+    if (hook) {
+      step_context ctx{w, co.observer().records, seen, last};
+      hook(ctx);
+      release_now = ctx.release_next_now;
+      seen = co.observer().records.size();
+    }
   }
+  out.all_over = released == out.missions.size() && co.all_missions_over();
+  out.released = released;
+  out.records = co.missions();
   out.end_time = w.now();
   out.missions_total = out.missions.size();
   for (const auto& [id, m] : co.missions()) out.missions_done += m.done < hulk::infinity;
