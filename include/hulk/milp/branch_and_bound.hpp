@@ -131,6 +131,10 @@ inline double product_score(double down, double up) {
   return std::max(down, eps) * std::max(up, eps);
 }
 
+/// Gomory cuts kept per root cut round (the most efficacious); the memory budget counts
+/// `cut_rounds` times this many extra rows (solve.hpp, `check_budget`).
+inline constexpr std::size_t max_cuts_per_round = 50;
+
 /// The branch-and-bound search over one scaled model.
 template <class Stop, class Observer>
 class branch_and_bound {
@@ -954,7 +958,7 @@ class branch_and_bound {
       if (cuts.empty()) break;
       std::sort(cuts.begin(), cuts.end(),
                 [](const gmi_cut& a, const gmi_cut& b) { return a.efficacy > b.efficacy; });
-      const std::size_t keep = std::min<std::size_t>(cuts.size(), 50);
+      const std::size_t keep = std::min<std::size_t>(cuts.size(), max_cuts_per_round);
       Eigen::MatrixXd rows(static_cast<Eigen::Index>(keep), n);
       Eigen::VectorXd lo(static_cast<Eigen::Index>(keep)), hi(static_cast<Eigen::Index>(keep));
       for (std::size_t k = 0; k < keep; ++k) {

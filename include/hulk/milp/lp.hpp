@@ -5,10 +5,14 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
+#include <optional>
+#include <string>
 #include <utility>
 
 #include "hulk/core/concepts.hpp"
 #include "hulk/core/stop.hpp"
+#include "hulk/milp/budget.hpp"
 #include "hulk/milp/detail/dense_simplex.hpp"
 #include "hulk/milp/detail/scaled_model.hpp"
 #include "hulk/milp/model.hpp"
@@ -47,22 +51,58 @@ inline void extract_solution(const model& mdl, const scaled_model& s, const dens
 
 }  // namespace detail
 
+/// The number of nonzero entries of the model's matrix.
+[[nodiscard]] inline std::size_t count_nonzeros(const model& mdl) {
+  return static_cast<std::size_t>((mdl.matrix.array() != 0.0).count());
+}
+
+/// Checks that solving the LP relaxation of `mdl` fits `options.memory_budget` (see
+/// `dense_solve_bytes`). Returns the "too large for the dense model" sentence when it does not,
+/// or nothing. Reads the model's sizes and nonzeros only; allocates nothing.
+[[nodiscard]] inline std::optional<std::string> check_budget(const model& mdl,
+                                                            const lp_options& options) {
+  const std::size_t m = mdl.num_rows(), n = mdl.num_cols();
+  const std::size_t needed = dense_solve_bytes(m, n, count_nonzeros(mdl));
+  if (needed <= options.memory_budget) return std::nullopt;
+  return too_large_message(m, n, needed, options.memory_budget);
+}
+
 /// Solves the LP relaxation of `mdl`. Returns `invalid_input` (with `message`) for a model
 /// that fails `check_model`; otherwise optimal, infeasible, unbounded, a limit, or
 /// numerical_error. For optimal results `x`, `row_activity`, `row_duals` and
 /// `reduced_costs` are filled (conventions in result.hpp).
+///
+/// Resource limits: a model over `options.memory_budget` is refused before anything is
+/// allocated (`invalid_input`, "too large for the dense model: ..."; see `check_budget`).
+/// `stop` is asked after each setup step (checking, scaling, building the engine), during the
+/// simplex iterations and, on large models, before every refactorization of the basis and
+/// between blocks of its inverse (see dense_simplex.hpp); when it fires the status is its
+/// reason (e.g. `time_limit`) and no solution is returned. What it cannot interrupt is one
+/// dense LU factorization of the basis kernel (2/3 k^3 flops for k basic structurals).
 template <StopCondition Stop = never_stop>
 [[nodiscard]] solve_result solve_lp(const model& mdl, const lp_options& options = {},
                                     const Stop& stop = {}) {
   stopwatch watch;
   solve_result out;
-  if (auto problem = check_model(mdl)) {
+  auto refuse = [&](std::string message) {
     out.status = hulk::status::invalid_input;
-    out.message = *problem;
+    out.message = std::move(message);
+    out.time_s = watch.elapsed();
     return out;
-  }
+  };
+  auto stopped_in_setup = [&] {
+    if (!stop.should_stop(search_progress{0, 0})) return false;
+    out.status = stop.reason();
+    out.time_s = watch.elapsed();
+    return true;
+  };
+  if (auto problem = check_model(mdl)) return refuse(*problem);
+  if (auto too_large = check_budget(mdl, options)) return refuse(*too_large);
+  if (stopped_in_setup()) return out;
   const detail::scaled_model s = detail::make_scaled_model(mdl, options.scale);
+  if (stopped_in_setup()) return out;
   detail::dense_simplex lp(s.a, s.cost, s.lower, s.upper, options);
+  if (stopped_in_setup()) return out;
   hulk::status stop_status = hulk::status::interrupted;
   lp.set_interrupt([&] {
     if (!stop.should_stop(search_progress{0, lp.iterations()})) return false;

@@ -63,6 +63,7 @@ enum class mps_format { automatic, free, fixed };
 /// field is to blame, the column) and the problem for any malformed input; never crashes or
 /// hangs on arbitrary bytes. The returned model carries the file's row, column and
 /// objective names; `integer` has one flag per column.
+/// A well-formed model over 1 GiB throws `hulk::invalid_argument` (`too_large_message`).
 [[nodiscard]] inline model read_mps(std::istream& in, mps_format format = mps_format::automatic) {
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(std::move(line));

@@ -10,6 +10,7 @@
 
 #include "hulk/core/status.hpp"
 #include "hulk/core/units.hpp"
+#include "hulk/milp/budget.hpp"
 
 namespace hulk::milp {
 
@@ -29,6 +30,14 @@ struct lp_options {
   /// (0 disables them). Perturbations are removed before the final answer.
   double perturbation = 1e-7;
   unsigned seed = 1;  ///< Seed of the perturbation.
+  /// Memory budget of one solve in bytes (default 1 GiB). Before allocating anything the
+  /// solver estimates its peak from the model's sizes (`dense_solve_bytes` in budget.hpp:
+  /// its two working copies of A, A's compressed rows and columns, the m x m basis inverse
+  /// and a refactorization's workspace, about 40 m n + 32 m^2 bytes for a dense m x n model)
+  /// and refuses a model over the budget: status `invalid_input` with the message "too large
+  /// for the dense model: <m> x <n> needs <X> MiB, budget <Y> MiB". At the default a dense
+  /// square LP of up to about 3,800 rows fits (2000 x 2000: 289 MiB).
+  std::size_t memory_budget = default_memory_budget;
 };
 
 enum class branching_rule {

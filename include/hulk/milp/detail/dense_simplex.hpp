@@ -77,6 +77,7 @@ class dense_simplex {
     d_ = vector::Zero(total_);
     status_.assign(static_cast<std::size_t>(total_), var_status::at_lower);
     head_.resize(static_cast<std::size_t>(m_));
+    set_check_period();
     build_columns();
     set_slack_basis();
   }
@@ -295,7 +296,7 @@ class dense_simplex {
   /// flipping boxed variables), primal simplex otherwise. Perturbations are removed and the
   /// answer re-verified before an `optimal` outcome is returned.
   lp_outcome solve() {
-    prepare();
+    if (!prepare()) return lp_outcome::interrupted;
     lp_outcome out;
     if (dual_feasible_after_flips()) out = run_dual();
     else out = run_primal();
@@ -308,7 +309,7 @@ class dense_simplex {
 
   /// Recomputes basic values from the nonbasic ones (after `set_bounds`).
   void refresh_primal() {
-    if (factor_dirty_) refactor();
+    if (factor_dirty_) (void)refactor();
     compute_basic_values();
   }
 
@@ -464,7 +465,12 @@ class dense_simplex {
   /// so only the kernel K = A[rows without basic logical, basic structurals] is factored:
   /// B^-1 = [K^-1, 0; C K^-1, -I] in (structural, logical) x (kernel rows, logical rows).
   /// A singular kernel is repaired by swapping dependent structurals for logicals.
-  void refactor() {
+  /// With `interruptible` on a large model (see `set_check_period`) the interrupt is asked
+  /// first and between column blocks of K^-1; an interrupted refactorization returns false
+  /// and leaves B^-1 as it was, still marked dirty.
+  [[nodiscard]] bool refactor(bool interruptible = false) {
+    const bool may_stop = interruptible && large_;
+    if (may_stop && interrupt_requested()) return false;
     for (int attempt = 0;; ++attempt) {
       std::vector<int> struct_pos, slack_pos, kernel_rows, slack_rows;
       std::vector<char> row_has_slack(static_cast<std::size_t>(m_), 0);
@@ -478,7 +484,7 @@ class dense_simplex {
       }
       for (int i = 0; i < m_; ++i) (row_has_slack[i] ? slack_rows : kernel_rows).push_back(i);
       const int k = static_cast<int>(struct_pos.size());
-      binv_.setZero(m_, m_);
+      if (k == 0) binv_.setZero(m_, m_);
       if (k > 0) {
         matrix kernel(k, k);
         for (int c = 0; c < k; ++c) {
@@ -494,7 +500,23 @@ class dense_simplex {
           set_slack_basis_statuses();
           continue;
         }
-        const matrix kinv = lu.inverse();
+        matrix kinv;
+        if (may_stop && k >= blocked_inverse_size) {
+          // K^-1 = LU \ I by blocks of columns, asking the interrupt between blocks: the
+          // inverse is about three quarters of a refactorization's 8/3 k^3 flops.
+          kinv.resize(k, k);
+          const int block = std::clamp(static_cast<int>((std::int64_t{1} << 28) /
+                                                        (std::int64_t{k} * k)),
+                                       32, k);
+          for (int c0 = 0; c0 < k; c0 += block) {
+            if (c0 > 0 && interrupt_requested()) return false;
+            const int w = std::min(block, k - c0);
+            kinv.middleCols(c0, w) = lu.solve(matrix::Identity(k, k).middleCols(c0, w));
+          }
+        } else {
+          kinv = lu.inverse();
+        }
+        binv_.setZero(m_, m_);
         // Rows of B^-1 for structural positions.
         for (int c = 0; c < k; ++c)
           for (int r = 0; r < k; ++r) binv_(struct_pos[c], kernel_rows[r]) = kinv(c, r);
@@ -519,6 +541,7 @@ class dense_simplex {
     factor_dirty_ = false;
     primal_dirty_ = true;
     duals_dirty_ = true;
+    return true;
   }
 
   void set_slack_basis_statuses() {
@@ -576,23 +599,42 @@ class dense_simplex {
     if (++updates_since_refactor_ >= opt_.refactor_interval) factor_dirty_ = true;
   }
 
-  bool stop_requested() {
-    if (iterations_in_call_ >= iteration_limit_ || iterations_in_call_ >= opt_.max_iterations)
-      return true;
-    if (interrupt_ && (iterations_in_call_ % 32) == 0 && interrupt_()) {
+  /// How often the interrupt is asked. Small models (m (n + m) <= 2^17, hulk's usual sizes)
+  /// ask every 32 iterations, as always. On larger ones an iteration costs about m (n + m)
+  /// flops (pivot row, rank-one update), so they ask every max(1, 2^22 / (m (n + m)))
+  /// iterations, and also before every refactorization and between blocks of its inverse:
+  /// a time limit then overruns by at most one LU factorization of the basis kernel.
+  /// Depends on the sizes only (deterministic); rows added later (cuts) do not change it.
+  void set_check_period() {
+    const double work = static_cast<double>(m_) * static_cast<double>(n_ + m_);
+    large_ = work > large_model_work;
+    check_period_ = large_ ? static_cast<std::size_t>(std::max(1.0, 4.0 * large_model_work / work))
+                           : 32;
+  }
+
+  bool interrupt_requested() {
+    if (interrupt_ && interrupt_()) {
       interrupted_ = true;
       return true;
     }
     return false;
   }
 
-  void prepare() {
+  bool stop_requested() {
+    if (iterations_in_call_ >= iteration_limit_ || iterations_in_call_ >= opt_.max_iterations)
+      return true;
+    return (iterations_in_call_ % check_period_) == 0 && interrupt_requested();
+  }
+
+  /// Factorizes, computes values and duals as needed; false when interrupted.
+  [[nodiscard]] bool prepare() {
     iterations_in_call_ = 0;
     interrupted_ = false;
     if (static_cast<int>(head_.size()) != m_) set_slack_basis();
-    if (factor_dirty_) refactor();
+    if (factor_dirty_ && !refactor(true)) return false;
     if (primal_dirty_) compute_basic_values();
     if (duals_dirty_) compute_duals();
+    return true;
   }
 
   /// Makes the basis dual feasible by moving boxed nonbasics to the bound their reduced cost
@@ -692,7 +734,7 @@ class dense_simplex {
       if (stop_requested())
         return interrupted_ ? lp_outcome::interrupted : lp_outcome::iteration_limit;
       if (factor_dirty_) {
-        refactor();
+        if (!refactor(true)) return lp_outcome::interrupted;
         compute_basic_values();
       }
       // Phase: infeasible basics get cost -1 (below) / +1 (above).
@@ -927,7 +969,7 @@ class dense_simplex {
       if (stop_requested())
         return interrupted_ ? lp_outcome::interrupted : lp_outcome::iteration_limit;
       if (factor_dirty_) {
-        refactor();
+        if (!refactor(true)) return lp_outcome::interrupted;
         compute_basic_values();
         compute_duals();
         if (!dual_feasible_after_flips()) return run_primal();
@@ -937,7 +979,7 @@ class dense_simplex {
         // bound: that of a dual-feasible basis, with values and duals from a fresh
         // factorization (the incrementally updated ones drift, and a drifted objective
         // pruned a node holding the optimum).
-        refactor();
+        if (!refactor(true)) return lp_outcome::interrupted;
         compute_basic_values();
         compute_duals();
         if (!dual_feasible_after_flips()) return run_primal();
@@ -1106,8 +1148,9 @@ class dense_simplex {
       remove_cost_perturbation();
       // Values and reduced costs are updated incrementally between refactorizations; verify
       // them from scratch when the solve did real work or perturbations were removed.
-      if (was_perturbed || round > 0 || updates_since_refactor_ > opt_.refactor_interval / 2)
-        refactor();
+      if ((was_perturbed || round > 0 || updates_since_refactor_ > opt_.refactor_interval / 2) &&
+          !refactor(true))
+        return lp_outcome::interrupted;
       const bool recheck = verify_ && (round > 0 || iterations_in_call_ > 0);
       if (was_perturbed || recheck || primal_dirty_) compute_basic_values();
       if (was_perturbed || recheck || duals_dirty_) compute_duals();
@@ -1157,6 +1200,12 @@ class dense_simplex {
   bool perturbed_bounds_ = false, perturbed_costs_ = false;
   bool interrupted_ = false;
   bool verify_ = true;
+  /// Models with more work per iteration than this ask the interrupt more often (see
+  /// `set_check_period`); kernels from this size on are inverted by interruptible blocks.
+  static constexpr double large_model_work = double(1 << 17);
+  static constexpr int blocked_inverse_size = 512;
+  bool large_ = false;
+  std::size_t check_period_ = 32;
   std::size_t repairs_ = 0;
   vector saved_lb_, saved_ub_, saved_cost_;
   std::function<bool()> interrupt_;

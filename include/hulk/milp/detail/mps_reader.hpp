@@ -21,6 +21,7 @@
 
 #include "hulk/core/error.hpp"
 #include "hulk/core/units.hpp"
+#include "hulk/milp/budget.hpp"
 #include "hulk/milp/model.hpp"
 
 namespace hulk::milp::detail {
@@ -29,9 +30,12 @@ namespace hulk::milp::detail {
 /// and HiGHS convention), so files that write 1e30 for "no bound" read as intended.
 inline constexpr double mps_infinity = 1e30;
 
-/// hulk's model is dense: refuse files whose rows x columns would not fit in a reasonable
-/// amount of memory (2^27 doubles = 1 GiB) instead of failing inside an allocation.
-inline constexpr std::size_t mps_max_dense_entries = std::size_t{1} << 27;
+/// hulk's model is dense: files whose model would take more than 1 GiB
+/// (`dense_model_bytes`, about rows x columns doubles) are refused with
+/// `hulk::invalid_argument` ("too large for the dense model: ...") instead of failing inside
+/// an allocation. Not a `parse_error`: the file is well formed, so `mps_format::automatic`
+/// must not try fixed format and report that reading's error instead.
+inline constexpr std::size_t mps_max_model_bytes = default_memory_budget;
 
 [[nodiscard]] constexpr bool mps_is_space(char c) noexcept {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
@@ -607,10 +611,8 @@ class mps_parser {
   // ---- assembly --------------------------------------------------------------------------
   [[nodiscard]] model finish() {
     const std::size_t r = rows_.size(), n = cols_.size();
-    if (n != 0 && r > mps_max_dense_entries / n)
-      throw parse_error("the model has " + std::to_string(r) + " rows and " + std::to_string(n) +
-                            " columns, too many for hulk's dense matrix",
-                        0, 0);
+    if (dense_model_bytes(r, n) > mps_max_model_bytes)
+      throw invalid_argument(too_large_message(r, n, dense_model_bytes(r, n), mps_max_model_bytes));
     model m;
     m.name = name_;
     m.sense = sense_;

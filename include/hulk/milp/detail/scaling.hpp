@@ -31,17 +31,21 @@ inline scale_factors compute_scaling(const Eigen::MatrixXd& a, const std::vector
   auto keep = [&](Eigen::Index j) {
     return static_cast<std::size_t>(j) < keep_col.size() && keep_col[static_cast<std::size_t>(j)];
   };
+  // A is column-major: the row pass walks it column by column too (min and max do not depend
+  // on the order), so that a pass over a large matrix streams through memory once.
+  Eigen::VectorXd row_lo(m), row_hi(m);
   for (int pass = 0; pass < passes; ++pass) {
-    for (Eigen::Index i = 0; i < m; ++i) {
-      double lo = INFINITY, hi = 0.0;
-      for (Eigen::Index j = 0; j < n; ++j) {
+    row_lo.setConstant(INFINITY);
+    row_hi.setZero();
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index i = 0; i < m; ++i) {
         const double v = std::abs(a(i, j)) * f.col[j];
         if (v == 0.0) continue;
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
+        row_lo[i] = std::min(row_lo[i], v);
+        row_hi[i] = std::max(row_hi[i], v);
       }
-      if (hi > 0.0) f.row[i] = 1.0 / std::sqrt(lo * hi);
-    }
+    for (Eigen::Index i = 0; i < m; ++i)
+      if (row_hi[i] > 0.0) f.row[i] = 1.0 / std::sqrt(row_lo[i] * row_hi[i]);
     for (Eigen::Index j = 0; j < n; ++j) {
       if (keep(j)) continue;
       double lo = INFINITY, hi = 0.0;
