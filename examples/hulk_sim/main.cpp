@@ -12,7 +12,9 @@
 // --trace writes every record of the coordinator's trace as JSON lines; --svg writes a
 // snapshot of the world at each release and a timeline of subteams and agent modes;
 // --check runs the independent whole-run checker over the trace; --verify reads a trace file
-// back and checks it against the scenario it was run on (exit 0 valid, 1 not).
+// back and checks it against the scenario it was run on (exit 0 valid, 1 not). The last
+// lines include trace_hash, a hash of the trace without its wall-clock fields: the same
+// scenario and seed give the same hash under any build (CI compares g++ and clang++).
 // Exit: 0 when every task was done, 1 when tasks were left undone, 2 on bad input.
 #include <hulk/fleet.hpp>
 #include <hulk/scenario.hpp>
@@ -22,6 +24,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -194,6 +197,7 @@ struct observer {
   const hulk::scenario::scenario& spec;
   std::ofstream trace_file;
   std::vector<hulk::fleet::trace_record> records;
+  std::uint64_t trace_hash = 0xcbf29ce484222325ULL;  ///< FNV-1a 64 of the trace (see on_trace)
   bool tty = false;
   double last_line = -1e9;
   hulk_sim::timeline timeline;
@@ -201,8 +205,13 @@ struct observer {
   int snapshots = 0;
 
   void on_trace(const hulk::fleet::trace_record& r) {
-    if (trace_file) trace_file << to_json(r).dump() << '\n';
+    auto j = to_json(r);
+    if (trace_file) trace_file << j.dump() << '\n';
     if (args.check) records.push_back(r);
+    // The trace hash covers every record but its wall-clock fields, so that two builds (or
+    // two machines) given the same scenario and seed must print the same hash.
+    j.erase("plan_time_s");
+    for (const unsigned char c : j.dump() + '\n') trace_hash = (trace_hash ^ c) * 0x100000001b3ULL;
   }
 
   template <class View>
@@ -325,7 +334,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  observer obs{args, spec, {}, {}, static_cast<bool>(isatty(fileno(stdout))), -1e9, {}, {}, 0};
+  observer obs{args, spec, {}, {}, 0xcbf29ce484222325ULL, static_cast<bool>(isatty(fileno(stdout))), -1e9, {}, {}, 0};
   if (!args.trace.empty()) {
     obs.trace_file.open(args.trace);
     if (!obs.trace_file) {
@@ -367,6 +376,11 @@ int main(int argc, char** argv) {
               << " failed)\n";
     std::cout << "agents_failed: " << m.failures << '\n';
     std::cout << "simulated_s: " << m.end_time << "\nwall_s: " << std::setprecision(2) << m.wall_time << '\n';
+  }
+  {
+    std::ostringstream hash;
+    hash << std::hex << std::setw(16) << std::setfill('0') << obs.trace_hash;
+    std::cout << "trace_hash: " << hash.str() << '\n';
   }
   if (!args.svg.empty()) {
     obs.timeline.releases = obs.releases;
