@@ -10,17 +10,21 @@
 // or "" is the empty word. A word is accepted when it is a good prefix: every infinite
 // continuation satisfies the formula.
 //
-// Exit code: 0 on success; 1 when an automaton exceeds the state limit or `poset --dot`
-// finds no sound poset; 2 for bad arguments, a bad formula or a bad word (one line on
-// stderr).
+// Exit code: 0 on success; 1 when there is no answer within the resources: an automaton
+// hits a limit of `automaton_options` (states, decision-diagram nodes, work), memory runs
+// out, or `poset --dot` finds no sound poset; 2 for bad arguments, a bad formula (also one
+// nested deeper than `max_formula_depth`) or a bad word. Errors are one line on stderr,
+// with bytes that are not printable shown as \xNN.
 
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 #include <string_view>
 
 #include "hulk/core/error.hpp"
 #include "hulk/ltl.hpp"
+#include "hulk/ltl/escape.hpp"
 
 namespace {
 
@@ -52,12 +56,21 @@ hulk::ltl::word parse_word(const hulk::ltl::mission_automaton& m, const std::str
   }
 }
 
+// A limit of the automaton construction was hit: no answer within the resources.
+struct no_answer {
+  std::string message;
+};
+
 hulk::ltl::mission_automaton mission_of(const hulk::ltl::formula& f) {
-  try {
-    return hulk::ltl::make_mission_automaton(f);
-  } catch (const hulk::ltl::co_safety_error& e) {
-    throw hulk::parse_error(std::string("formula: ") + e.what(), 0, 0);
-  }
+  hulk::ltl::mission_automaton_result r = [&] {
+    try {
+      return hulk::ltl::build_mission_automaton(f);
+    } catch (const hulk::ltl::co_safety_error& e) {
+      throw hulk::parse_error(std::string("formula: ") + e.what(), 0, 0);
+    }
+  }();
+  if (!r.dfa) throw no_answer{r.message};
+  return std::move(*r.dfa);
 }
 
 std::string quoted(const std::string& s) {
@@ -74,7 +87,7 @@ int run(int argc, char** argv) {
   const std::string command = argv[1];
   if (command != "accepts" && command != "verdict" && command != "automaton" &&
       command != "poset") {
-    throw usage_error{"unknown command '" + command + "'"};
+    throw usage_error{"unknown command '" + hulk::ltl::escape_text(command) + "'"};
   }
   if (argc < 3) throw usage_error{command + " needs a FORMULA"};
   const hulk::ltl::formula f = parse_formula(argv[2]);
@@ -93,7 +106,8 @@ int run(int argc, char** argv) {
   if (argc > 4) throw usage_error{"too many arguments"};
   if (command == "automaton") {
     if (!format.empty() && format != "--hoa" && format != "--dot") {
-      throw usage_error{"automaton takes --hoa or --dot, not '" + format + "'"};
+      throw usage_error{"automaton takes --hoa or --dot, not '" + hulk::ltl::escape_text(format) +
+                        "'"};
     }
     hulk::ltl::automaton_result r = [&] {
       try {
@@ -102,10 +116,7 @@ int run(int argc, char** argv) {
         throw hulk::parse_error(std::string("formula: ") + e.what(), 0, 0);
       }
     }();
-    if (!r.dfa) {
-      std::cerr << "ltl_tool: " << r.message << "\n";
-      return exit_no_answer;
-    }
+    if (!r.dfa) throw no_answer{r.message};
     if (format == "--dot") {
       hulk::ltl::write_dot(std::cout, *r.dfa);
     } else {
@@ -115,7 +126,8 @@ int run(int argc, char** argv) {
   }
   if (command == "poset") {
     if (!format.empty() && format != "--json" && format != "--dot") {
-      throw usage_error{"poset takes --json or --dot, not '" + format + "'"};
+      throw usage_error{"poset takes --json or --dot, not '" + hulk::ltl::escape_text(format) +
+                        "'"};
     }
     const auto m = mission_of(f);
     const hulk::ltl::poset_result r = hulk::ltl::extract_posets(m);
@@ -136,7 +148,7 @@ int run(int argc, char** argv) {
     std::cout << "]}\n";
     return exit_ok;
   }
-  throw usage_error{"unknown command '" + command + "'"};
+  throw usage_error{"unknown command '" + hulk::ltl::escape_text(command) + "'"};
 }
 
 }  // namespace
@@ -146,10 +158,16 @@ int main(int argc, char** argv) {
     return run(argc, argv);
   } catch (const usage_error& e) {
     std::cerr << "ltl_tool: " << e.message << "; " << usage << "\n";
+  } catch (const no_answer& e) {
+    std::cerr << "ltl_tool: no answer within the limits: " << e.message << "\n";
+    return exit_no_answer;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "ltl_tool: out of memory: no answer within the resources\n";
+    return exit_no_answer;
   } catch (const hulk::error& e) {
     std::cerr << "ltl_tool: " << e.what() << "\n";
   } catch (const std::exception& e) {
-    std::cerr << "ltl_tool: " << e.what() << "\n";
+    std::cerr << "ltl_tool: " << hulk::ltl::escape_text(e.what()) << "\n";
   }
   return exit_bad_input;
 }

@@ -72,10 +72,25 @@ struct lasso {
   word loop;
 };
 
+/// Limits of the construction. Each one, when hit, makes `build_automaton` return status
+/// `node_limit` with a message naming it; together they bound time and memory, not only the
+/// size of the result (the transition function of one state of `F p1 & ... & F pk` already
+/// has 2^k paths, so a state count checked between states comes too late).
 struct automaton_options {
   /// Residual states the progression may create before the construction gives up (the
   /// DFA of a conjunction of k independent tasks has about 2^k states).
   std::size_t max_states = std::size_t{1} << 16;
+  /// Decision-diagram nodes (Boolean functions over propositions and obligations) the
+  /// construction may create, checked as each node is made: about 50 bytes each, so the
+  /// default (2^22) bounds this part of the memory to about 200 MB.
+  std::size_t max_bdd_nodes = std::size_t{1} << 22;
+  /// Elementary steps (if-then-else recursions that miss the computed table, plus nodes
+  /// visited while cutting transition functions), checked as they happen; the default
+  /// (2^26) is a few seconds.
+  std::size_t max_work = std::size_t{1} << 26;
+  /// Propositions plus temporal subformulas of one formula (the levels of its decision
+  /// diagrams, which the operations recurse over; bounds their stack use).
+  std::size_t max_variables = 4096;
 };
 
 struct automaton_result;
@@ -389,7 +404,8 @@ class automaton {
 };
 
 /// Outcome of `build_automaton`: `optimal` with the automaton, or `node_limit` when the
-/// construction hit `max_states` (then `dfa` is empty).
+/// construction hit one of the limits of `automaton_options` (then `dfa` is empty and
+/// `message` names the limit).
 struct [[nodiscard]] automaton_result {
   hulk::status status = hulk::status::invalid_input;
   std::string message;
@@ -407,14 +423,14 @@ inline automaton_result build_automaton(const formula& f, const automaton_option
   const auto start = std::chrono::steady_clock::now();
   const formula nnf = to_sc_ltl(f);
   automaton_result result;
-  detail::progression_builder builder(nnf, options.max_states);
+  detail::progression_builder builder(
+      nnf, detail::progression_budget{options.max_states, options.max_bdd_nodes, options.max_work,
+                                      options.max_variables});
   detail::raw_dfa raw = builder.build();
   result.residual_states = raw.residual.size();
   if (raw.truncated) {
     result.status = status::node_limit;
-    result.message =
-        "the automaton has more than max_states = " + std::to_string(options.max_states) +
-        " residual states";
+    result.message = std::move(raw.limit);
     result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
@@ -449,7 +465,7 @@ inline automaton_result build_automaton(const formula& f, const automaton_option
   return result;
 }
 
-/// `build_automaton(f).dfa`; throws `hulk::invalid_argument` when the state limit is hit.
+/// `build_automaton(f).dfa`; throws `hulk::invalid_argument` when a limit is hit.
 [[nodiscard]] inline automaton make_automaton(const formula& f,
                                               const automaton_options& options = {}) {
   automaton_result r = build_automaton(f, options);

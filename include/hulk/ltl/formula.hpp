@@ -6,9 +6,12 @@
 /// proposition names. Each node remembers the source column it was parsed from, so that the
 /// co-safety check can point at the offending operator.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <map>
 #include <span>
 #include <string>
 #include <string_view>
@@ -92,6 +95,14 @@ enum class op : std::uint8_t {
 using node_index = std::uint32_t;
 inline constexpr node_index no_node = std::numeric_limits<node_index>::max();
 
+/// The largest height (atoms have height 1) of a formula that `formula_builder` builds.
+/// Every pass over a formula (printing, comparison, negation normal form, progression, the
+/// mission split) recurses once per level, so this bounds their stack use (a few hundred
+/// kilobytes, also under AddressSanitizer). It is twice the parser's `max_formula_depth`,
+/// so that the negation normal form of every parsed formula fits (`<->` and negated
+/// propositions add at most one level each).
+inline constexpr std::size_t max_formula_height = 2048;
+
 /// One operator or atom. Unary operators use `left` only.
 struct formula_node {
   op kind = op::true_;
@@ -156,30 +167,46 @@ class formula_builder {
  public:
   formula_builder() = default;
   /// Starts with the proposition table of `names` (indices are kept).
-  explicit formula_builder(std::vector<std::string> names) : propositions_(std::move(names)) {}
+  explicit formula_builder(std::vector<std::string> names) : propositions_(std::move(names)) {
+    for (std::size_t k = 0; k < propositions_.size(); ++k) {
+      prop_index_.try_emplace(propositions_[k], static_cast<std::uint32_t>(k));
+    }
+  }
 
   node_index constant(bool value, std::uint32_t column = 0) {
-    return push({value ? op::true_ : op::false_, no_node, no_node, no_prop, column});
+    return push({value ? op::true_ : op::false_, no_node, no_node, no_prop, column}, 1);
   }
   node_index proposition(std::string_view name, std::uint32_t column = 0) {
-    std::uint32_t index = 0;
-    while (index < propositions_.size() && propositions_[index] != name) ++index;
-    if (index == propositions_.size()) propositions_.emplace_back(name);
-    return push({op::prop, no_node, no_node, index, column});
+    std::uint32_t index = static_cast<std::uint32_t>(propositions_.size());
+    if (auto it = prop_index_.find(name); it != prop_index_.end()) {
+      index = it->second;
+    } else {
+      propositions_.emplace_back(name);
+      prop_index_.emplace(std::string(name), index);
+    }
+    return push({op::prop, no_node, no_node, index, column}, 1);
   }
+  /// Throws `hulk::invalid_argument` when the result would be higher than
+  /// `max_formula_height`, like `binary`.
   node_index unary(op kind, node_index operand, std::uint32_t column = 0) {
     if (!is_unary(kind)) throw invalid_argument("formula_builder::unary: not a unary operator");
     check(operand);
-    return push({kind, operand, no_node, no_prop, column});
+    return push({kind, operand, no_node, no_prop, column}, heights_[operand] + 1);
   }
   node_index binary(op kind, node_index left, node_index right, std::uint32_t column = 0) {
     if (!is_binary(kind)) throw invalid_argument("formula_builder::binary: not a binary operator");
     check(left);
     check(right);
-    return push({kind, left, right, no_prop, column});
+    return push({kind, left, right, no_prop, column},
+                std::max(heights_[left], heights_[right]) + 1);
   }
   [[nodiscard]] const formula_node& node(node_index i) const { return nodes_[i]; }
   [[nodiscard]] std::size_t size() const noexcept { return nodes_.size(); }
+  /// Height of the subformula at `i` (1 for an atom).
+  [[nodiscard]] std::size_t height(node_index i) const {
+    check(i);
+    return heights_[i];
+  }
 
   /// The formula rooted at `root`. The builder is left empty.
   [[nodiscard]] formula build(node_index root) {
@@ -190,6 +217,8 @@ class formula_builder {
     f.root_ = root;
     nodes_.clear();
     propositions_.clear();
+    heights_.clear();
+    prop_index_.clear();
     return f;
   }
 
@@ -199,13 +228,21 @@ class formula_builder {
   void check(node_index i) const {
     if (i >= nodes_.size()) throw invalid_argument("formula_builder: operand index out of range");
   }
-  node_index push(formula_node n) {
+  node_index push(formula_node n, std::uint32_t height) {
+    if (height > max_formula_height) {
+      throw invalid_argument("formula_builder: the formula would be higher than " +
+                             std::string("max_formula_height = ") +
+                             std::to_string(max_formula_height) + " levels");
+    }
     nodes_.push_back(n);
+    heights_.push_back(height);
     return static_cast<node_index>(nodes_.size() - 1);
   }
 
   std::vector<formula_node> nodes_;
+  std::vector<std::uint32_t> heights_;
   std::vector<std::string> propositions_;
+  std::map<std::string, std::uint32_t, std::less<>> prop_index_;
 };
 
 namespace detail {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "hulk/core/error.hpp"
+#include "hulk/ltl/escape.hpp"
 
 namespace hulk::ltl {
 
@@ -118,10 +119,7 @@ using word = std::vector<letter>;
   };
   const auto found = [&]() -> std::string {
     std::string shown = "end of word";
-    if (pos < text.size()) {
-      shown.assign(3, '\'');
-      shown[1] = text[pos];
-    }
+    if (pos < text.size()) shown = "'" + escape_character_at(text, pos) + "'";
     return shown;
   };
   skip_space();

@@ -77,7 +77,9 @@ inline node_index copy_subtree(const formula& f, node_index i, formula_builder& 
 
 /// The top-level conjunction of `f` (brought to sc-LTL normal form) split into groups of
 /// conjuncts whose propositions are disjoint from every other group's, in order of first
-/// appearance. A formula without such structure is one group.
+/// appearance. A formula without such structure is one group. A group's conjuncts are
+/// joined left to right, or as a balanced tree when the chain would be higher than
+/// `max_formula_height`.
 [[nodiscard]] inline std::vector<formula> independent_parts(const formula& f) {
   const formula nnf = to_sc_ltl(f);
   std::vector<node_index> conjuncts;
@@ -113,15 +115,38 @@ inline node_index copy_subtree(const formula& f, node_index i, formula_builder& 
     }
     groups[g].push_back(conjuncts[c]);
   }
+  // Heights, to keep a regrouped conjunction within max_formula_height: a group is a
+  // left-deep chain (as written) when that fits, else a balanced tree.
+  std::vector<std::size_t> height(nnf.size(), 1);
+  for (std::size_t i = 0; i < nnf.size(); ++i) {
+    const formula_node& n = nnf.node(static_cast<node_index>(i));
+    if (n.left != no_node) height[i] = std::max(height[i], height[n.left] + 1);
+    if (n.right != no_node) height[i] = std::max(height[i], height[n.right] + 1);
+  }
   std::vector<formula> out;
   for (const auto& group : groups) {
     formula_builder b;
-    node_index root = detail::copy_subtree(nnf, group[0], b);
-    for (std::size_t k = 1; k < group.size(); ++k) {
-      root = b.binary(op::and_, root, detail::copy_subtree(nnf, group[k], b),
-                      nnf.node(group[k]).column);
+    std::size_t tallest = 0;
+    for (node_index c : group) tallest = std::max(tallest, height[c]);
+    std::vector<node_index> roots;
+    for (node_index c : group) roots.push_back(detail::copy_subtree(nnf, c, b));
+    if (group.size() - 1 + tallest <= max_formula_height) {
+      node_index root = roots[0];
+      for (std::size_t k = 1; k < group.size(); ++k) {
+        root = b.binary(op::and_, root, roots[k], nnf.node(group[k]).column);
+      }
+      out.push_back(b.build(root));
+      continue;
     }
-    out.push_back(b.build(root));
+    while (roots.size() > 1) {
+      std::vector<node_index> paired;
+      for (std::size_t k = 0; k + 1 < roots.size(); k += 2) {
+        paired.push_back(b.binary(op::and_, roots[k], roots[k + 1], b.node(roots[k + 1]).column));
+      }
+      if (roots.size() % 2 != 0) paired.push_back(roots.back());
+      roots = std::move(paired);
+    }
+    out.push_back(b.build(roots[0]));
   }
   return out;
 }

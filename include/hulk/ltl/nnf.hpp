@@ -2,10 +2,11 @@
 /// @file
 /// Negation normal form and the syntactic co-safety check (paper, Sec. II-B: missions are
 /// sc-LTL formulas). In NNF negation applies only to propositions, `->` and `<->` are
-/// expanded, and constant operands are folded (`G true` is `true`, `false R a` is `G a`,
-/// `a W false` is `G a`, ...). A formula is syntactically co-safe when its NNF uses only
-/// `X`, `F`, `U`, `M`, `&`, `|` over literals; `G`, `R` and `W` may appear only where
-/// constant folding removes them. Violations name the offending operator and its column.
+/// expanded, constant operands are folded (`G true` is `true`, `false R a` is `G a`,
+/// `a W false` is `G a`, ...) and so are repeated `F` and `G` (`F F a` is `F a`). A formula is
+/// syntactically co-safe when its NNF uses only `X`, `F`, `U`, `M`, `&`, `|` over literals; `G`,
+/// `R` and `W` may appear only where constant folding removes them. Violations name the offending
+/// operator and its column.
 
 #include <cstdint>
 #include <optional>
@@ -70,6 +71,8 @@ class nnf_rewriter {
   }
   node_index mk_unary(op kind, node_index a, std::uint32_t col) {
     if (is_const(a)) return a;  // X, F and G of a constant are that constant
+    // F F a == F a and G G a == G a (idempotence); X does not fold.
+    if ((kind == op::eventually || kind == op::always) && out_.node(a).kind == kind) return a;
     return out_.unary(kind, a, col);
   }
   node_index mk_until(node_index a, node_index b, std::uint32_t col) {

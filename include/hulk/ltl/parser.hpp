@@ -6,6 +6,16 @@
 /// operators (right-associative), then `&`, `|`, `->` (right-associative) and `<->`
 /// (left-associative). A syntax error throws `hulk::parse_error` whose column points at the
 /// offending token and whose message says what was expected there.
+///
+/// Depth. A formula may nest at most `max_formula_depth` levels, counted two ways that are
+/// both checked: the nesting of parentheses, unary operators and right-associative binary
+/// operators in the text (the parser recurses once per such level), and the height of the
+/// syntax tree (every later pass recurses once per level). The syntax tree is binary, so
+/// an `&` or `|` chain counts one level per operand: `F p1 & ... & F p1000` is too deep, while
+/// the same conjunction parenthesized in groups, `(F p1 & ... & F p500) & (...)`, is not.
+/// A formula past the limit throws `hulk::parse_error` naming the limit, with the column of
+/// the operator or parenthesis where it was exceeded. Bytes that are not printable are
+/// shown as `\xNN` in messages (see escape.hpp).
 
 #include <cstddef>
 #include <cstdint>
@@ -13,9 +23,15 @@
 #include <string_view>
 
 #include "hulk/core/error.hpp"
+#include "hulk/ltl/escape.hpp"
 #include "hulk/ltl/formula.hpp"
 
 namespace hulk::ltl {
+
+/// The deepest nesting `parse` accepts (see the file comment).
+inline constexpr std::size_t max_formula_depth = 1000;
+static_assert(2 * max_formula_depth <= max_formula_height,
+              "the negation normal form of a parsed formula must fit max_formula_height");
 
 namespace detail {
 
@@ -151,7 +167,7 @@ class formula_parser {
     if (next_is("<->")) return take(tok::equiv, 3);
     if (next_is("<>")) return take(tok::eventually, 2);
     if (next_is("[]")) return take(tok::always, 2);
-    std::string shown(1, c);
+    const std::string shown = escape_character_at(text_, pos_);
     if (c == '-' || c == '<' || c == '[') {
       fail_at("unexpected '" + shown + "': did you mean " +
                   (c == '-'   ? std::string("'->'")
@@ -171,13 +187,44 @@ class formula_parser {
 
   std::uint32_t column() const { return static_cast<std::uint32_t>(token_.column); }
 
+  [[noreturn]] static void too_deep(std::size_t column) {
+    fail_at(
+        "the formula nests deeper than max_formula_depth = " + std::to_string(max_formula_depth) +
+            " levels (parentheses, operators, or operands of one '&' or '|' chain)",
+        column);
+  }
+
+  // One level of recursion in the parser (see the file comment).
+  class nesting_guard {
+   public:
+    nesting_guard(formula_parser& p, std::size_t column) : p_(p) {
+      if (++p_.nesting_ > max_formula_depth) too_deep(column);
+    }
+    ~nesting_guard() { --p_.nesting_; }
+    nesting_guard(const nesting_guard&) = delete;
+    nesting_guard& operator=(const nesting_guard&) = delete;
+
+   private:
+    formula_parser& p_;
+  };
+
+  node_index checked(node_index r, std::uint32_t col) const {
+    if (builder_.height(r) > max_formula_depth) too_deep(col);
+    return r;
+  }
+  node_index unary(op kind, node_index a, std::uint32_t col) {
+    return checked(builder_.unary(kind, a, col), col);
+  }
+  node_index binary(op kind, node_index a, node_index b, std::uint32_t col) {
+    return checked(builder_.binary(kind, a, b, col), col);
+  }
+
   node_index parse_equiv() {
     node_index left = parse_implies();
     while (token_.kind == tok::equiv) {
       const std::uint32_t col = column();
       advance();
-      left = builder_.binary(op::equiv, left,
-                             operand_after("'<->'", &formula_parser::parse_implies), col);
+      left = binary(op::equiv, left, operand_after("'<->'", &formula_parser::parse_implies), col);
     }
     return left;
   }
@@ -187,8 +234,8 @@ class formula_parser {
     if (token_.kind != tok::implies) return left;
     const std::uint32_t col = column();
     advance();
-    return builder_.binary(op::implies, left, operand_after("'->'", &formula_parser::parse_implies),
-                           col);
+    const nesting_guard guard(*this, col);
+    return binary(op::implies, left, operand_after("'->'", &formula_parser::parse_implies), col);
   }
 
   node_index parse_or() {
@@ -196,7 +243,7 @@ class formula_parser {
     while (token_.kind == tok::or_) {
       const std::uint32_t col = column();
       advance();
-      left = builder_.binary(op::or_, left, operand_after("'|'", &formula_parser::parse_and), col);
+      left = binary(op::or_, left, operand_after("'|'", &formula_parser::parse_and), col);
     }
     return left;
   }
@@ -206,8 +253,8 @@ class formula_parser {
     while (token_.kind == tok::and_) {
       const std::uint32_t col = column();
       advance();
-      left = builder_.binary(op::and_, left,
-                             operand_after("'&'", &formula_parser::parse_binary_temporal), col);
+      left =
+          binary(op::and_, left, operand_after("'&'", &formula_parser::parse_binary_temporal), col);
     }
     return left;
   }
@@ -234,8 +281,8 @@ class formula_parser {
     const std::uint32_t col = column();
     const std::string name = "'" + std::string(token_.text) + "'";
     advance();
-    return builder_.binary(kind, left, operand_after(name, &formula_parser::parse_binary_temporal),
-                           col);
+    const nesting_guard guard(*this, col);
+    return binary(kind, left, operand_after(name, &formula_parser::parse_binary_temporal), col);
   }
 
   node_index parse_unary() {
@@ -259,7 +306,8 @@ class formula_parser {
     const std::uint32_t col = column();
     const std::string name = "'" + std::string(token_.text) + "'";
     advance();
-    return builder_.unary(kind, operand_after(name, &formula_parser::parse_unary), col);
+    const nesting_guard guard(*this, col);
+    return unary(kind, operand_after(name, &formula_parser::parse_unary), col);
   }
 
   node_index parse_atom() {
@@ -277,6 +325,7 @@ class formula_parser {
         return builder_.proposition(name, col);
       }
       case tok::lparen: {
+        const nesting_guard guard(*this, col);
         advance();
         if (token_.kind == tok::rparen) fail("expected a formula inside '(' but found ')'");
         const node_index inner = parse_equiv();
@@ -308,6 +357,7 @@ class formula_parser {
 
   std::string_view text_;
   std::size_t pos_ = 0;
+  std::size_t nesting_ = 0;
   token token_;
   formula_builder builder_;
 };

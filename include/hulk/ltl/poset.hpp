@@ -150,22 +150,31 @@ class poset {
 
   /// The poset of two independent parts side by side (no relation between them).
   [[nodiscard]] static poset disjoint_union(const poset& a, const poset& b) {
-    const std::size_t na = a.units_.size();
-    const std::size_t nb = b.units_.size();
-    const std::size_t n = na + nb;
-    std::vector<subtask> units = a.units_;
-    units.insert(units.end(), b.units_.begin(), b.units_.end());
+    const poset* parts[] = {&a, &b};
+    return disjoint_union(parts);
+  }
+
+  /// The posets of independent parts side by side, in order, built at once: quadratic in
+  /// the total number of subtasks, where folding `disjoint_union(a, b)` over k parts redoes
+  /// the closure and the matching k times.
+  [[nodiscard]] static poset disjoint_union(std::span<const poset* const> parts) {
+    std::size_t n = 0;
+    for (const poset* p : parts) n += p->units_.size();
+    std::vector<subtask> units;
+    units.reserve(n);
     std::vector<char> before(n * n, 0), le(n * n, 0), opp(n * n, 0);
-    const auto copy = [&](const poset& p, std::size_t offset, std::size_t m) {
+    std::size_t offset = 0;
+    for (const poset* p : parts) {
+      const std::size_t m = p->units_.size();
+      units.insert(units.end(), p->units_.begin(), p->units_.end());
       for (std::size_t i = 0; i < m; ++i)
         for (std::size_t j = 0; j < m; ++j) {
-          before[(offset + i) * n + offset + j] = p.before_[i * m + j];
-          le[(offset + i) * n + offset + j] = p.less_equal_[i * m + j];
-          opp[(offset + i) * n + offset + j] = p.opposed_[i * m + j];
+          before[(offset + i) * n + offset + j] = p->before_[i * m + j];
+          le[(offset + i) * n + offset + j] = p->less_equal_[i * m + j];
+          opp[(offset + i) * n + offset + j] = p->opposed_[i * m + j];
         }
-    };
-    copy(a, 0, na);
-    copy(b, na, nb);
+      offset += m;
+    }
     return poset(std::move(units), std::move(before), std::move(le), std::move(opp));
   }
 

@@ -552,12 +552,10 @@ template <StopCondition Stop = never_stop, class Observer = null_observer>
     if (s != status::optimal && result.status == status::optimal) result.status = s;
   }
   const auto combine = [&](std::size_t swap_part, std::size_t alternative) {
-    poset p;
-    for (std::size_t i = 0; i < per_part.size(); ++i) {
-      const poset& q = per_part[i][i == swap_part ? alternative : 0];
-      p = i == 0 ? q : poset::disjoint_union(p, q);
-    }
-    return p;
+    std::vector<const poset*> chosen;
+    for (std::size_t i = 0; i < per_part.size(); ++i)
+      chosen.push_back(&per_part[i][i == swap_part ? alternative : 0]);
+    return poset::disjoint_union(chosen);
   };
   result.posets.push_back(combine(per_part.size(), 0));
   for (std::size_t i = 0; i < per_part.size() && result.posets.size() < options.max_posets; ++i)

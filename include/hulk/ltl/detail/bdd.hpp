@@ -33,6 +33,18 @@ class bdd_manager {
   }
 
   [[nodiscard]] std::size_t size() const noexcept { return nodes_.size(); }
+
+  /// Work budget: once `max_nodes` nodes exist or `max_steps` if-then-else steps (computed
+  /// table misses) have run, the manager is exhausted: `make` and `ite` return `false_ref`
+  /// at once, so a caller unwinds in time linear in its recursion depth and must discard
+  /// every result computed since (see `exhausted`).
+  void set_budget(std::size_t max_nodes, std::size_t max_steps) noexcept {
+    max_nodes_ = max_nodes;
+    max_steps_ = max_steps;
+  }
+  [[nodiscard]] bool exhausted() const noexcept { return exhausted_; }
+  [[nodiscard]] std::size_t steps() const noexcept { return steps_; }
+
   [[nodiscard]] static bool is_terminal(ref f) noexcept { return f <= true_ref; }
   [[nodiscard]] std::uint32_t level(ref f) const noexcept { return nodes_[f].level; }
   [[nodiscard]] ref low(ref f) const noexcept { return nodes_[f].lo; }
@@ -44,6 +56,7 @@ class bdd_manager {
   /// The node `v ? hi : lo`; both operands must sit below level `v`.
   [[nodiscard]] ref make(std::uint32_t v, ref lo, ref hi) {
     if (lo == hi) return lo;
+    if (exhausted_) return false_ref;
     HULK_ASSERT(v < level(lo) && v < level(hi), "bdd variable order violated");
     const std::size_t mask = table_.size() - 1;
     std::size_t slot = hash3(v, lo, hi) & mask;
@@ -51,6 +64,10 @@ class bdd_manager {
       const table_slot& t = table_[slot];
       if (t.level == v && t.lo == lo && t.hi == hi) return t.id;
       slot = (slot + 1) & mask;
+    }
+    if (nodes_.size() >= max_nodes_ || nodes_.size() >= no_ref - 1) {
+      exhausted_ = true;
+      return false_ref;
     }
     const ref r = static_cast<ref>(nodes_.size());
     nodes_.push_back({v, lo, hi});
@@ -68,6 +85,11 @@ class bdd_manager {
     if (g == true_ref && h == false_ref) return f;
     cache_entry& e = cache_[hash3(f, g, h) & (cache_.size() - 1)];
     if (e.f == f && e.g == g && e.h == h) return e.r;
+    if (exhausted_) return false_ref;
+    if (++steps_ > max_steps_) {
+      exhausted_ = true;
+      return false_ref;
+    }
     const std::uint32_t v = std::min({level(f), level(g), level(h)});
     const ref t = ite(cofactor(f, v, true), cofactor(g, v, true), cofactor(h, v, true));
     const ref el = ite(cofactor(f, v, false), cofactor(g, v, false), cofactor(h, v, false));
@@ -150,6 +172,10 @@ class bdd_manager {
   }
 
   std::vector<node> nodes_;
+  std::size_t max_nodes_ = std::numeric_limits<std::size_t>::max();
+  std::size_t max_steps_ = std::numeric_limits<std::size_t>::max();
+  std::size_t steps_ = 0;
+  bool exhausted_ = false;
   // Open addressing with the key stored in the slot (no indirection on probes); id 0 marks
   // an empty slot, since node 0 is a terminal and never hashed.
   struct table_slot {

@@ -52,26 +52,42 @@ struct raw_dfa {
   std::vector<bdd_ref> residual;                       ///< Per state, over obligation variables.
   std::vector<dd_ref> root;                            ///< Per state.
   std::vector<std::vector<std::uint32_t>> successors;  ///< Per state, distinct.
-  bool truncated = false;                              ///< Stopped at the state limit.
+  bool truncated = false;                              ///< Stopped at a limit.
+  std::string limit;                                   ///< Which limit, when truncated.
+};
+
+/// The limits of one construction (see `automaton_options`).
+struct progression_budget {
+  std::size_t max_states = std::numeric_limits<std::size_t>::max();
+  std::size_t max_bdd_nodes = std::numeric_limits<std::size_t>::max();
+  std::size_t max_work = std::numeric_limits<std::size_t>::max();
+  std::size_t max_variables = std::numeric_limits<std::size_t>::max();
 };
 
 class progression_builder {
  public:
-  progression_builder(const formula& nnf, std::size_t max_states)
-      : f_(nnf), max_states_(max_states) {
+  progression_builder(const formula& nnf, const progression_budget& budget)
+      : f_(nnf), budget_(budget) {
     dfa_.prop_count = static_cast<std::uint32_t>(nnf.propositions().size());
-    for (std::uint32_t p = 0; p < dfa_.prop_count; ++p) subst_.push_back(bdd_.variable(p));
+    bdd_.set_budget(budget.max_bdd_nodes, budget.max_work);
   }
 
   raw_dfa build() {
     intern_all();
+    // Every atom and every proposition is one BDD level, and the BDD operations recurse
+    // once per level: the variable count bounds their stack use. atom() stops creating
+    // levels past the limit.
+    if (dfa_.prop_count > budget_.max_variables) return stop(variables_message());
+    for (std::uint32_t p = 0; p < dfa_.prop_count; ++p) subst_.push_back(bdd_.variable(p));
     const bdd_ref initial = encode(term_of_[f_.root()]);
-    while (!pending_.empty()) {
+    while (!pending_.empty() && !bdd_.exhausted() && !too_many_variables_) {
       const std::uint32_t t = pending_.back();
       pending_.pop_back();
       const bdd_ref u = unfold(t);
       subst_[atom_var_[t]] = u;
     }
+    if (too_many_variables_) return stop(variables_message());
+    if (over_budget()) return stop(budget_message());
     state_id(initial);
     for (std::size_t s = 0; s < dfa_.residual.size(); ++s) {
       const bdd_ref r = dfa_.residual[s];
@@ -81,8 +97,11 @@ class progression_builder {
         continue;
       }
       // A scratch list: state_id() may grow dfa_.successors while transition() runs.
-      const dd_ref root = transition(compose(r), successors_);
+      const bdd_ref composed = compose(r);
+      if (over_budget()) return stop(budget_message());
+      const dd_ref root = transition(composed, successors_);
       if (dfa_.truncated) return std::move(dfa_);
+      if (over_budget()) return stop(budget_message());
       dfa_.root[s] = root;
       dfa_.successors[s] = successors_;
     }
@@ -123,6 +142,10 @@ class progression_builder {
   }
 
   bdd_ref atom(std::uint32_t t) {
+    if (atom_var_[t] == none && subst_.size() >= budget_.max_variables) {
+      too_many_variables_ = true;
+      return bdd_manager::false_ref;
+    }
     if (atom_var_[t] == none) {
       atom_var_[t] = static_cast<std::uint32_t>(subst_.size());
       subst_.push_back(bdd_manager::no_ref);
@@ -268,6 +291,7 @@ class progression_builder {
       visit(m.low(n));
     }
     // Children sit on deeper levels than their parents: deepest first is bottom-up.
+    visited_ += inner_.size() + successors.size();
     std::sort(inner_.begin(), inner_.end(), [&](bdd_ref a, bdd_ref b) {
       return m.level(a) != m.level(b) ? m.level(a) > m.level(b) : a < b;
     });
@@ -284,8 +308,11 @@ class progression_builder {
     auto [it, inserted] =
         state_of_.try_emplace(residual, static_cast<std::uint32_t>(dfa_.residual.size()));
     if (inserted) {
-      if (dfa_.residual.size() >= max_states_) {
+      if (dfa_.residual.size() >= budget_.max_states) {
         dfa_.truncated = true;
+        dfa_.limit =
+            "the automaton has more than max_states = " + std::to_string(budget_.max_states) +
+            " residual states";
         return 0;
       }
       dfa_.residual.push_back(residual);
@@ -295,8 +322,31 @@ class progression_builder {
     return it->second;
   }
 
+  raw_dfa stop(std::string why) {
+    dfa_.truncated = true;
+    dfa_.limit = std::move(why);
+    return std::move(dfa_);
+  }
+  bool over_budget() const {
+    return bdd_.exhausted() || bdd_.steps() + visited_ > budget_.max_work;
+  }
+  std::string variables_message() const {
+    return "the formula needs more than max_variables = " + std::to_string(budget_.max_variables) +
+           " propositions and temporal subformulas";
+  }
+  std::string budget_message() const {
+    if (bdd_.size() >= budget_.max_bdd_nodes) {
+      return "the construction needs more than max_bdd_nodes = " +
+             std::to_string(budget_.max_bdd_nodes) + " decision-diagram nodes";
+    }
+    return "the construction needs more than max_work = " + std::to_string(budget_.max_work) +
+           " steps";
+  }
+
   const formula& f_;
-  std::size_t max_states_;
+  progression_budget budget_;
+  std::size_t visited_ = 0;
+  bool too_many_variables_ = false;  // BDD nodes visited by transition(), counted as work
   raw_dfa dfa_;
   bdd_manager bdd_;
   std::vector<term> terms_;
