@@ -320,8 +320,8 @@ inline scenario read_root(const json& v) {
 [[nodiscard]] inline std::string non_json_number_hint(std::string_view text, std::size_t byte) {
   if (byte == 0 || byte > text.size()) return {};
   std::size_t start = byte - 1;
-  while (start > 0 && (std::isalpha(static_cast<unsigned char>(text[start - 1])) != 0 ||
-                       text[start - 1] == '-'))
+  while (start > 0 &&
+         (std::isalpha(static_cast<unsigned char>(text[start - 1])) != 0 || text[start - 1] == '-'))
     --start;
   std::string_view word = text.substr(start);
   if (!word.empty() && word.front() == '-') word.remove_prefix(1);

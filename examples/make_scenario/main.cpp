@@ -299,7 +299,8 @@ int main(int argc, char** argv) {
   } catch (const hulk::error& e) {
     std::cerr << "make_scenario: " << e.what() << '\n';
   } catch (const std::bad_alloc&) {
-    std::cerr << "make_scenario: out of memory (the input or the requested scenario is too large)\n";
+    std::cerr
+        << "make_scenario: out of memory (the input or the requested scenario is too large)\n";
   } catch (const std::exception& e) {
     std::cerr << "make_scenario: " << e.what() << '\n';
   }

@@ -219,9 +219,8 @@ class validator {
       positive(field(path, "speed"), t.speed);
       if (t.count < 1) fail(field(path, "count"), "must be >= 1");
       if (t.count > opt_.max_agents - agents)
-        fail(field(path, "count"),
-             std::to_string(t.count) + " agents bring the fleet above the " +
-                 std::to_string(opt_.max_agents) + " agents hulk accepts");
+        fail(field(path, "count"), std::to_string(t.count) + " agents bring the fleet above the " +
+                                       std::to_string(opt_.max_agents) + " agents hulk accepts");
       agents += t.count;
       for (const std::string& a : t.actions) capable_[a] += t.count;
     }
