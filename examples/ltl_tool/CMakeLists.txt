@@ -45,3 +45,42 @@ ltl_tool_check(bad_word 2 "" "^ltl_tool: word: column 3: expected ',' or '}'" ac
 ltl_tool_check(bad_command 2 "" "^ltl_tool: unknown command 'check'; usage:" check "F a")
 ltl_tool_check(missing_word 2 "" "^ltl_tool: accepts takes FORMULA WORD" accepts "F a")
 ltl_tool_check(bad_format 2 "" "^ltl_tool: poset takes --json or --dot" poset "F a" --xml)
+
+# Hardening (issue 11): nesting past max_formula_depth is a bad formula (2), a construction
+# limit is no answer (1), bytes that are not printable are escaped in messages.
+string(REPEAT "(" 1001 _open)
+string(REPEAT ")" 1001 _close)
+ltl_tool_check(too_deep 2 "" "^ltl_tool: formula: column 1001: the formula nests deeper than max_formula_depth = 1000"
+  verdict "${_open}a${_close}" "-")
+string(REPEAT "!" 60000 _nots)
+ltl_tool_check(too_many_negations 2 "" "max_formula_depth = 1000" accepts "${_nots}a" "-")
+# 4200 propositions under one F, in groups of 100 to stay shallow: past max_variables = 4096.
+set(_wide "")
+foreach(_g RANGE 41)
+  set(_group "")
+  foreach(_k RANGE 99)
+    math(EXPR _p "${_g} * 100 + ${_k}")
+    if(_group STREQUAL "")
+      set(_group "p${_p}")
+    else()
+      string(APPEND _group "&p${_p}")
+    endif()
+  endforeach()
+  if(_wide STREQUAL "")
+    set(_wide "(${_group})")
+  else()
+    string(APPEND _wide "&(${_group})")
+  endif()
+endforeach()
+foreach(_command accepts verdict)
+  ltl_tool_check(${_command}_limit 1 "" "^ltl_tool: no answer within the limits: part 0 .*max_variables = 4096"
+    ${_command} "F(${_wide})" "-")
+endforeach()
+ltl_tool_check(poset_limit 1 "" "^ltl_tool: no answer within the limits: part 0 .*max_variables = 4096"
+  poset "F(${_wide})")
+ltl_tool_check(automaton_limit 1 "" "^ltl_tool: no answer within the limits: the formula needs more than max_variables = 4096"
+  automaton "F(${_wide})")
+string(ASCII 1 _soh)
+ltl_tool_check(unprintable_byte 2 "" "^ltl_tool: formula: column 5: unexpected character '.x01'\n$"
+  verdict "a & ${_soh}" "-")
+ltl_tool_check(unprintable_command 2 "" "^ltl_tool: unknown command 'x.x01'" "x${_soh}" "F a")
