@@ -32,6 +32,12 @@
 ///  5. A mission is done when all its tasks are finished; its executed start order (each
 ///     task at its first start: a together member reopened later is redone alone) is then
 ///     checked against its automaton (missions.hpp).
+///
+/// Missions are released between updates. `release` called while an update runs (from the
+/// planner, a local strategy or an observer hook, which would change the task graph under the
+/// planning problem being solved) is rejected with `invalid_input`, and `update` called from
+/// inside an update throws `hulk::invalid_argument`; a mission that arrives during a replan
+/// is released after `update` returns and planned at the next one (trigger II).
 
 #include <Eigen/Core>
 
@@ -147,9 +153,16 @@ class coordinator {
   /// Mission released at `now` (paper, Sec. II-B): decomposed into the chosen poset's tasks,
   /// added to the task graph, replanning at the next update (trigger II). Invalid input
   /// (an unparsable or non-co-safe formula, a proposition without a task, a repeated
-  /// mission id) is answered with `invalid_input` and changes nothing.
+  /// mission id, a call from inside `update`) is answered with `invalid_input` and changes
+  /// nothing.
   release_result release(const mission_release<Dim, F>& m, time_point now) {
     release_result out;
+    if (updating_) {
+      out.message = "mission " + std::to_string(m.id.value()) +
+                    " was released during an update (from the planner, a strategy or an observer); "
+                    "release it between updates";
+      return out;
+    }
     if (missions_.count(m.id) != 0) {
       out.message = "mission " + std::to_string(m.id.value()) + " was already released";
       return out;
@@ -213,6 +226,8 @@ class coordinator {
   template <FleetExecutor E>
   requires std::same_as<typename E::problem_type, local_problem_type>
   [[nodiscard]] commands<Dim> update(const E& e) {
+    if (updating_) throw invalid_argument("coordinator::update: called from inside an update");
+    const scoped_flag busy(updating_);
     commands<Dim> out;
     now_ = e.now();
     typename E::buffers_type buf;
@@ -285,6 +300,17 @@ class coordinator {
   struct running {
     typename Strategies::instance strategy;
     time_point last_call = 0.0;
+  };
+  /// Set for the lifetime of the guard (an update), cleared on every exit.
+  class scoped_flag {
+   public:
+    explicit scoped_flag(bool& flag) : flag_(flag) { flag_ = true; }
+    scoped_flag(const scoped_flag&) = delete;
+    scoped_flag& operator=(const scoped_flag&) = delete;
+    ~scoped_flag() { flag_ = false; }
+
+   private:
+    bool& flag_;
   };
 
   void emit(trace_record r) {
@@ -752,6 +778,7 @@ class coordinator {
   std::map<task_id, std::size_t> estimate_size_{};  ///< Release-time estimate of hidden tasks
   std::optional<trigger> pending_{};
   bool idle_check_ = false;
+  bool updating_ = false;  ///< An update runs (release is refused, see the file comment)
   std::size_t planned_tasks_ = 0, done_since_plan_ = 0;
   team_id next_team_{0u};
   time_point now_ = 0.0;

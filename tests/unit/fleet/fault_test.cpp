@@ -14,7 +14,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -291,6 +293,96 @@ TEST(CoordinatorFaults, ReleaseAtTheSameUpdateAsAnotherTrigger) {
     });
   });
   EXPECT_EQ(t.released, 4 * t.runs) << "every mission was released";
+}
+
+/// Records the trace and runs `during_plan` inside every planning call (a hook of the replan).
+struct reentrant_observer {
+  std::vector<hulk::fleet::trace_record> records;
+  std::function<void()> during_plan;
+  void on_trace(const hulk::fleet::trace_record& r) { records.push_back(r); }
+  template <class Problem>
+  void on_planning_problem(const Problem&) {
+    if (during_plan) during_plan();
+  }
+};
+using reentrant_coordinator =
+    hulk::fleet::coordinator<2, hulk::saturating_duration, hulk::straight_line_navigation, void,
+                             hulk::fleet::hulk_planner, hulk::fleet::default_strategies<2>, reentrant_observer>;
+
+hulk::fleet::mission_release<> one_task_mission(unsigned id, const std::string& name, double x) {
+  hulk::fleet::mission_release<> m;
+  m.id = hulk::mission_id{id};
+  m.formula = "F " + name;
+  hulk::fleet::fleet_task<> t;
+  t.name = name;
+  t.eta = hulk::saturating_duration({2.0, 3.0, 4.0});
+  t.area.center = Eigen::Vector2d(x, 6.0);
+  t.subtasks.push_back({1, hulk::action_id{1u}, t.area.center});
+  m.tasks = {t};
+  return m;
+}
+
+void register_tasks(world_t& w, const hulk::fleet::mission_release<>& m, const hulk::fleet::release_result& r) {
+  for (const auto& entry : r.tasks) {
+    const auto& t = *std::find_if(m.tasks.begin(), m.tasks.end(), [&](const auto& x) { return x.name == entry.first; });
+    hulk::task_spec<2> spec;
+    spec.name = t.name;
+    spec.area = t.area;
+    spec.kind = t.kind;
+    spec.subtasks = t.subtasks;
+    w.add_task(entry.second, spec, t.eta);
+  }
+}
+
+/// Regression: a release from inside a replan (here the observer's planning hook; a planner
+/// or strategy holding the coordinator could do the same) added tasks to the task graph while
+/// the planner was handed entries pointing at the graph's payloads, and the replan then
+/// dropped its trigger. It is refused now with a message, nothing changes, an update from
+/// inside an update throws, and the mission released after the update is planned and done.
+TEST(CoordinatorFaults, ReleaseFromInsideAReplanIsRefused) {
+  world_t w({.seed = 3});
+  std::vector<hulk::agent_id> ids;
+  for (int i = 0; i < 6; ++i) ids.push_back(w.add_agent(Eigen::Vector2d(3, 3), 1.5, type_caps(i % 3)));
+  reentrant_coordinator co(ids);
+  const auto first = one_task_mission(0, "a", 6.0), second = one_task_mission(1, "b", 9.0);
+  const auto r0 = co.release(first, 0.0);
+  ASSERT_EQ(r0.status, hulk::status::optimal) << r0.message;
+  register_tasks(w, first, r0);
+  std::optional<hulk::fleet::release_result> inner;
+  bool nested_threw = false;
+  co.observer().during_plan = [&] {
+    if (inner) return;
+    inner = co.release(second, w.now());
+    try {
+      (void)co.update(w);
+    } catch (const hulk::invalid_argument&) {
+      nested_threw = true;
+    }
+  };
+  auto apply = [&](const hulk::fleet::commands<2>& c) {
+    for (const auto& [a, t] : c.assignments) w.assign(a, t);
+    for (const auto& p : c.plans) w.set_plan(p.agent, p.entries);
+  };
+  apply(co.update(w));
+  ASSERT_TRUE(inner.has_value()) << "the first update plans";
+  EXPECT_EQ(inner->status, hulk::status::invalid_input);
+  EXPECT_NE(inner->message.find("during an update"), std::string::npos) << inner->message;
+  EXPECT_TRUE(nested_threw);
+  EXPECT_EQ(co.graph().task_count(), 1u);
+  EXPECT_EQ(co.missions().count(second.id), 0u);
+  co.observer().during_plan = {};
+  const auto r1 = co.release(second, w.now());
+  ASSERT_EQ(r1.status, hulk::status::optimal) << r1.message;
+  register_tasks(w, second, r1);
+  while (w.now() < 200.0 && !co.all_missions_over()) {
+    apply(co.update(w));
+    (void)w.step();
+  }
+  ASSERT_TRUE(co.all_missions_over());
+  for (const auto& [id, m] : co.missions()) EXPECT_LT(m.done, hulk::infinity) << "mission " << id.value();
+  std::size_t replans = 0;
+  for (const auto& t : co.observer().records) replans += t.what == kind::replan;
+  EXPECT_GE(replans, 2u) << "the later release is planned at its own update";
 }
 
 }  // namespace fleet_fault_test
