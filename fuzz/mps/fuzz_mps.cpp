@@ -61,9 +61,14 @@ void check_solution(const hulk::milp::model& m, const hulk::milp::solve_result& 
         std::fabs(x - std::round(x)) > tolerance * (1.0 + std::fabs(x)))
       violated("an integer column has a fractional value", std::fabs(x - std::round(x)));
   }
+  // Element by element: Eigen's row() of a matrix without columns offsets a null pointer
+  // (UBSan), and a model may have rows but no columns.
   for (Eigen::Index i = 0; i < m.matrix.rows(); ++i) {
-    const double activity = m.matrix.row(i).dot(r.x);
-    const double scale = m.matrix.row(i).cwiseAbs().dot(r.x.cwiseAbs());
+    double activity = 0.0, scale = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      activity += m.matrix(i, j) * r.x[j];
+      scale += std::fabs(m.matrix(i, j) * r.x[j]);
+    }
     within("a row leaves its bounds", activity, m.row_lower[i], m.row_upper[i], scale);
   }
   const double objective = m.evaluate(r.x);
