@@ -5,6 +5,14 @@
 //   BM_Simplex/<n>     random dense n x n LP (max c'x, A x <= b, x >= 0, entries in [1, 10])
 //   BM_Knapsack/<n>    0-1 knapsack with n items, weakly correlated weights and values
 //   BM_Assignment/<n>  n x n assignment as a 0-1 program (n^2 binaries, 2n equality rows)
+//   BM_LargeLp/<kind>/2000  issue 11's resource limits at 2000 rows and 2000 columns, one
+//                      solve under a 60 s time limit: kind 0 a seeded feasible bounded dense
+//                      LP (as BM_Simplex), kind 1 a sparse transportation-like LP (1000
+//                      sources, 1000 sinks, 2000 arcs). Counters: `optimal` (1, or 0 when the
+//                      time limit stopped it), `pivots`, `model_MiB` (the model's dense
+//                      arrays), `solve_MiB` (the solver's estimated peak beyond the model,
+//                      `dense_solve_bytes`, checked against `lp_options::memory_budget`) and
+//                      `peak_rss_MiB` (the process's peak resident set so far, Linux).
 //   BM_Backends_<family>  hulk vs cbc on one examples/milp_generate family (only when built
 //                      with hulk::cbc); described at its definition below.
 #include <benchmark/benchmark.h>
@@ -18,6 +26,10 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/resource.h>
+#endif
 
 #if HULK_HAVE_CBC
 #include <hulk/milp/cbc.hpp>
@@ -129,6 +141,60 @@ void BM_Assignment(benchmark::State& state) {
   report(state, pivots, nodes, solves);
 }
 BENCHMARK(BM_Assignment)->Arg(5)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
+
+// Transportation-like and sparse: arc j runs from source j mod s to sink (j + j / s) mod s
+// (two arcs per source and per sink); sources ship at most 2, sinks need at least 1, costs
+// are positive: feasible (every arc at 1/2) and bounded.
+model transport_lp(int rows, unsigned seed) {
+  const int s = rows / 2;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> c(1.0, 20.0);
+  model_builder b("transport");
+  std::vector<std::vector<term>> out(static_cast<std::size_t>(s)), in(static_cast<std::size_t>(s));
+  for (int j = 0; j < rows; ++j) {
+    const auto x = b.add_variable({.cost = c(rng)});
+    out[static_cast<std::size_t>(j % s)].push_back({x, 1.0});
+    in[static_cast<std::size_t>((j + j / s) % s)].push_back({x, 1.0});
+  }
+  for (const auto& row : out) b.add_row(-infinity, row, 2.0);
+  for (const auto& row : in) b.add_row(1.0, row, infinity);
+  return b.build();
+}
+
+double peak_rss_mib() {
+#if defined(__linux__)
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) return static_cast<double>(usage.ru_maxrss) / 1024.0;
+#endif
+  return 0.0;
+}
+
+void BM_LargeLp(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(1));
+  const model m = state.range(0) == 0 ? dense_lp(n, 1) : transport_lp(n, 4);
+  constexpr double mib = 1024.0 * 1024.0;
+  double pivots = 0, optimal = 0;
+  for (auto _ : state) {
+    const auto r = solve_lp(m, {}, hulk::time_limit(60.0));
+    if (r.status != hulk::status::optimal && r.status != hulk::status::time_limit)
+      state.SkipWithError("large LP neither optimal nor stopped by its time limit");
+    pivots = static_cast<double>(r.iterations);
+    optimal = r.status == hulk::status::optimal ? 1.0 : 0.0;
+    benchmark::DoNotOptimize(r.objective);
+  }
+  state.counters["optimal"] = optimal;
+  state.counters["pivots"] = pivots;
+  state.counters["model_MiB"] = static_cast<double>(dense_model_bytes(m.num_rows(), m.num_cols())) / mib;
+  state.counters["solve_MiB"] =
+      static_cast<double>(dense_solve_bytes(m.num_rows(), m.num_cols(), count_nonzeros(m))) / mib;
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
+}
+BENCHMARK(BM_LargeLp)
+    ->ArgNames({"kind", "n"})
+    ->Args({0, 2000})
+    ->Args({1, 2000})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 

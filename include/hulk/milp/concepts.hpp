@@ -34,7 +34,10 @@ concept IncumbentObserver =
 
 /// The work a backend may spend on one solve; every limit is optional and a backend honours
 /// each it is given (then it returns the matching limit status with its incumbent, if any).
-/// `node_limit` counts branch-and-bound nodes; `time_limit` is wall-clock seconds.
+/// `node_limit` counts branch-and-bound nodes; `time_limit` is wall-clock seconds from the
+/// start of the call, setup included (`dense_solver`: checking, scaling and building the
+/// engine, then during pivots and refactorizations; see `solve_lp`). Memory is bounded by
+/// the backend's own options (`dense_solver`: `lp_options::memory_budget`, 1 GiB).
 struct solver_limits {
   std::optional<duration> time_limit{};
   std::optional<std::size_t> node_limit{};

@@ -36,7 +36,7 @@ struct lp_options {
   /// and a refactorization's workspace, about 40 m n + 32 m^2 bytes for a dense m x n model)
   /// and refuses a model over the budget: status `invalid_input` with the message "too large
   /// for the dense model: <m> x <n> needs <X> MiB, budget <Y> MiB". At the default a dense
-  /// square LP of up to about 3,800 rows fits (2000 x 2000: 289 MiB).
+  /// square LP of up to about 3,800 rows fits (2000 x 2000: 276 MiB).
   std::size_t memory_budget = default_memory_budget;
 };
 

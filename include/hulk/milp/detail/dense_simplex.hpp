@@ -601,7 +601,7 @@ class dense_simplex {
 
   /// How often the interrupt is asked. Small models (m (n + m) <= 2^17, hulk's usual sizes)
   /// ask every 32 iterations, as always. On larger ones an iteration costs about m (n + m)
-  /// flops (pivot row, rank-one update), so they ask every max(1, 2^22 / (m (n + m)))
+  /// flops (pivot row, rank-one update), so they ask every max(1, 2^19 / (m (n + m)))
   /// iterations, and also before every refactorization and between blocks of its inverse:
   /// a time limit then overruns by at most one LU factorization of the basis kernel.
   /// Depends on the sizes only (deterministic); rows added later (cuts) do not change it.
