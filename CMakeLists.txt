@@ -35,8 +35,20 @@ file(GLOB_RECURSE _hulk_headers CONFIGURE_DEPENDS
 # (which CMAKE_VERIFY_INTERFACE_HEADER_SETS compiles without cbc).
 set(_hulk_cbc_header "${CMAKE_CURRENT_SOURCE_DIR}/include/hulk/milp/cbc.hpp")
 list(REMOVE_ITEM _hulk_headers "${_hulk_cbc_header}")
+# Two header sets. HEADERS: the headers a user includes one by one, each of which
+# CMAKE_VERIFY_INTERFACE_HEADER_SETS compiles on its own. internal: the umbrella headers
+# (hulk/<module>.hpp, hulk/hulk.hpp: lists of includes of verified headers) and detail/
+# headers (included only through a verified header); compiling these alone proves nothing
+# the verified ones do not, and took a tenth of CI's build time. tests/link includes every
+# header of both sets, twice.
+set(_hulk_internal_headers ${_hulk_headers})
+list(FILTER _hulk_internal_headers INCLUDE REGEX "/include/hulk/[a-z_]+\\.hpp$|/detail/")
+list(REMOVE_ITEM _hulk_internal_headers "${CMAKE_CURRENT_SOURCE_DIR}/include/hulk/version.hpp")
+list(REMOVE_ITEM _hulk_headers ${_hulk_internal_headers})
 target_sources(hulk INTERFACE
-  FILE_SET HEADERS BASE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/include" FILES ${_hulk_headers})
+  FILE_SET HEADERS BASE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/include" FILES ${_hulk_headers}
+  FILE_SET internal TYPE HEADERS BASE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/include" FILES ${_hulk_internal_headers})
+set_property(TARGET hulk PROPERTY INTERFACE_HEADER_SETS_TO_VERIFY HEADERS)
 
 # The optional cbc backend: HULK_WITH_CBC (AUTO, ON, OFF) and the target hulk::cbc.
 include(cmake/hulk_cbc.cmake)
@@ -71,7 +83,7 @@ if(HULK_INSTALL)
   include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
   set(HULK_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/cmake/hulk")
-  install(TARGETS hulk EXPORT hulkTargets FILE_SET HEADERS)
+  install(TARGETS hulk EXPORT hulkTargets FILE_SET HEADERS FILE_SET internal)
   # cbc.hpp is installed with the other headers; a consumer that includes it links cbc
   # itself (hulk::cbc is a build-tree target, not exported).
   install(FILES "${_hulk_cbc_header}" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/hulk/milp")
