@@ -12,7 +12,8 @@
 //
 // Exit code: 0 on success; 1 when there is no answer within the resources: an automaton
 // hits a limit of `automaton_options` (states, decision-diagram nodes, work), memory runs
-// out, or `poset --dot` finds no sound poset; 2 for bad arguments, a bad formula (also one
+// out, poset extraction stops at a limit without a poset, or `poset --dot` finds no sound
+// poset; 2 for bad arguments, a bad formula (also one
 // nested deeper than `max_formula_depth`) or a bad word. Errors are one line on stderr,
 // with bytes that are not printable shown as \xNN.
 
@@ -131,6 +132,7 @@ int run(int argc, char** argv) {
     }
     const auto m = mission_of(f);
     const hulk::ltl::poset_result r = hulk::ltl::extract_posets(m);
+    if (r.posets.empty() && hulk::is_limit(r.status)) throw no_answer{r.message};
     if (format == "--dot") {
       if (r.posets.empty()) {
         std::cerr << "ltl_tool: no sound poset (" << hulk::to_string(r.status) << ")\n";

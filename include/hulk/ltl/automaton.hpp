@@ -177,11 +177,16 @@ class automaton {
     collect_cubes(states_[d.state].root, detail::decision_diagram::leaf(d.target), current, out);
     return out;
   }
+  /// Guards with more path cubes than this print unmerged: merging is cubic in the cubes,
+  /// and a guard such as the parity of k propositions has 2^(k-1) of them.
+  static constexpr std::size_t max_merged_cubes = 128;
+
   /// The guard as a short disjunction of cubes: the disjoint path cubes with pairs that
-  /// differ in one literal merged, as long as any such pair exists (for printing).
+  /// differ in one literal merged, as long as any such pair exists (for printing), when
+  /// there are at most `max_merged_cubes` of them.
   [[nodiscard]] std::vector<cube> merged_cubes(guard_type g) const {
     std::vector<cube> cs = cubes(g);
-    for (bool merged = true; merged;) {
+    for (bool merged = cs.size() <= max_merged_cubes; merged;) {
       merged = false;
       for (std::size_t i = 0; i < cs.size() && !merged; ++i) {
         for (std::size_t j = i + 1; j < cs.size() && !merged; ++j) {

@@ -291,4 +291,12 @@ inline void print_formula(const formula& f, node_index i, bool outer, std::strin
   return out;
 }
 
+/// `to_string(f)` cut to at most `max_chars` characters (ending in "..."), for messages.
+[[nodiscard]] inline std::string to_short_string(const formula& f, std::size_t max_chars = 80) {
+  std::string out = to_string(f);
+  if (out.size() > max_chars && max_chars >= 3)
+    out.replace(max_chars - 3, std::string::npos, "...");
+  return out;
+}
+
 }  // namespace hulk::ltl

@@ -265,7 +265,7 @@ struct [[nodiscard]] mission_automaton_result {
     if (!r.dfa) {
       result.status = r.status;
       result.message =
-          "part " + std::to_string(i) + " (" + to_string(m.formulas_[i]) + "): " + r.message;
+          "part " + std::to_string(i) + " (" + to_short_string(m.formulas_[i]) + "): " + r.message;
       return result;
     }
     std::vector<std::size_t> map;

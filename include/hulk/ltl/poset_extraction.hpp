@@ -67,7 +67,12 @@ struct poset_options {
   std::size_t max_runs = 20000;          ///< Stop (status `node_limit`) after this many runs.
   std::size_t max_swap_words = 5000;     ///< Permutations explored per run by the swap relaxation.
   std::size_t max_check_nodes = 200000;  ///< Search nodes of one exact schedule check.
-  bool prune_decomposable = true;        ///< Drop edges whose label splits into two steps.
+  /// Work of the whole extraction (status `node_limit` when exceeded), checked as it goes:
+  /// one unit per search edge, automaton step of the run checks, relaxed word and node of
+  /// the exact checks. The other limits bound each part of the work, this one their
+  /// product (e.g. many long runs through a deep until chain); the default is seconds.
+  std::size_t max_work = std::size_t{1} << 26;
+  bool prune_decomposable = true;  ///< Drop edges whose label splits into two steps.
 };
 
 struct poset_statistics {
@@ -78,11 +83,13 @@ struct poset_statistics {
   std::size_t orderings_added = 0;   ///< Pairs the exact check had to order.
   std::size_t subtasks_dropped = 0;  ///< Subtasks of runs that the mission did not need.
   std::size_t check_nodes = 0;       ///< Search nodes of the exact checks.
+  std::size_t work = 0;              ///< Counted against `poset_options::max_work`.
 };
 
 /// Outcome of `extract_posets`. `optimal`: every accepting run was considered and
 /// `posets` (best first) holds the best ones; `feasible`: stopped at `max_posets`;
-/// `node_limit`: stopped at `max_runs`; a stop condition's status when it fired;
+/// `node_limit`: stopped at `max_runs` or `max_work` (`message` says which); a stop
+/// condition's status when it fired;
 /// `infeasible`: no run gives a sound poset. Posets are sound in every case.
 struct [[nodiscard]] poset_result {
   hulk::status status = hulk::status::invalid_input;
@@ -153,6 +160,7 @@ class liu_extractor {
       on_path[a_.initial()] = 1;
       bool longer_exists = false;
       while (!states.empty()) {
+        if (++stats.work > options_.max_work) return status::node_limit;
         const automaton::state_type s = states.back();
         const std::size_t k = next.back()++;
         if (k >= out_[s].size()) {
@@ -186,6 +194,7 @@ class liu_extractor {
         }
         process_run(states, edges, out, obs);
         edges.pop_back();
+        if (stats.work > options_.max_work) return status::node_limit;
         if (out.size() >= options_.max_posets) return status::feasible;
         if (stats.runs >= options_.max_runs) return status::node_limit;
         if (stop.should_stop(progress)) return stop.reason();
@@ -243,6 +252,8 @@ class liu_extractor {
     return false;
   }
 
+  bool over_budget() const { return stats_->work > options_.max_work; }
+
   // Whether the run (as a strict sequence of its labels) is a schedule of a found poset.
   bool covered(const std::vector<letter>& labels) const {
     for (const found_poset& f : found_) {
@@ -296,6 +307,8 @@ class liu_extractor {
     // is still sound. Checked on the total order, where it is cheap.
     std::size_t dropped = 0;
     for (std::size_t k = labels.size(); k-- > 0;) {
+      stats_->work += (labels.size() + 1) * a_.state_count();
+      if (over_budget()) return;
       std::vector<letter> rest = labels;
       rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(k));
       if (chain_is_sound(a_, rest, options_.idle_steps)) {
@@ -337,6 +350,8 @@ class liu_extractor {
       queue.push_back(std::move(w));
     }
     while (!queue.empty()) {
+      stats_->work += n;
+      if (over_budget()) return;
       word_state w = std::move(queue.front());
       queue.pop_front();
       for (std::size_t i = 0; i + 1 < n; ++i) {
@@ -387,6 +402,7 @@ class liu_extractor {
     close(less_equal, n);
     close(before, n);
     if (!make_sound(labels, before)) {
+      if (over_budget()) return;
       ++stats_->runs_discarded;
       return;
     }
@@ -436,6 +452,8 @@ class liu_extractor {
         const check_result r =
             check_schedules(a_, labels, preds, options_.idle_steps, options_.max_check_nodes);
         stats_->check_nodes += r.nodes;
+        stats_->work += r.nodes;
+        if (over_budget()) return false;
         if (r.outcome == check_outcome::sound) return true;
         if (r.outcome == check_outcome::unknown) break;
         std::vector<std::size_t> step_of(n, std::numeric_limits<std::size_t>::max());
@@ -499,6 +517,12 @@ class liu_extractor {
   poset_statistics* stats_ = nullptr;
 };
 
+inline std::string limit_message(const poset_result& r, const poset_options& o) {
+  return r.statistics.work > o.max_work
+             ? "stopped at max_work = " + std::to_string(o.max_work)
+             : "stopped at max_runs = " + std::to_string(o.max_runs) + " accepting runs";
+}
+
 inline void rank(std::vector<poset>& posets) {
   std::stable_sort(posets.begin(), posets.end(), better_poset);
 }
@@ -516,6 +540,7 @@ template <StopCondition Stop = never_stop, class Observer = null_observer>
   result.status = x.run(stop, obs, result.posets, result.statistics);
   detail::rank(result.posets);
   if (result.status == status::infeasible) result.message = "no accepting run yields a sound poset";
+  if (result.status == status::node_limit) result.message = detail::limit_message(result, options);
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
@@ -543,8 +568,9 @@ template <StopCondition Stop = never_stop, class Observer = null_observer>
     detail::rank(per_part[i]);
     if (per_part[i].empty()) {
       result.status = s == status::optimal ? status::infeasible : s;
-      result.message = "part " + std::to_string(i) + " (" + to_string(m.part_formula(i)) +
+      result.message = "part " + std::to_string(i) + " (" + to_short_string(m.part_formula(i)) +
                        ") has no sound poset";
+      if (s == status::node_limit) result.message += ": " + detail::limit_message(result, options);
       result.time_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return result;
@@ -563,6 +589,7 @@ template <StopCondition Stop = never_stop, class Observer = null_observer>
          ++k)
       result.posets.push_back(combine(i, k));
   detail::rank(result.posets);
+  if (result.status == status::node_limit) result.message = detail::limit_message(result, options);
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

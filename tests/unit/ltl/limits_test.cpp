@@ -282,6 +282,43 @@ TEST(Limits, PosetsOfManyIndependentPartsCombineAtOnce) {
   EXPECT_TRUE(all.before(3, 4));   // d before e
 }
 
+TEST(Limits, PosetWorkBudgetStopsTheExtraction) {
+  // A long until chain has many long accepting runs; every one is checked. Negated left
+  // operands, so that idle steps are harmless and posets exist.
+  std::string chain;
+  for (int k = 0; k < 9; ++k) {
+    chain += "!a";
+    chain += std::to_string(k);
+    chain += " U (";
+  }
+  chain += "a9" + std::string(9, ')');
+  const auto a = hulk::ltl::make_automaton(chain);
+  hulk::ltl::poset_options o;
+  o.max_work = 2000;
+  const auto r = hulk::ltl::extract_posets(a, o);
+  EXPECT_EQ(r.status, hulk::status::node_limit);
+  EXPECT_EQ(r.message, "stopped at max_work = 2000");
+  EXPECT_GT(r.statistics.work, 2000u);
+  for (const auto& p : r.posets) EXPECT_GE(p.task_count(), 1u);
+  // Without the budget the extraction ends on its own with a poset; the best one is the
+  // single task a9 (a9 at once satisfies the chain).
+  const auto full = hulk::ltl::extract_posets(a);
+  ASSERT_FALSE(full.posets.empty()) << full.message;
+  EXPECT_EQ(full.best().task_count(), 1u);
+  EXPECT_EQ(full.best().task_name(0), "a9");
+  // On a mission the message names the part that got no poset, shortened.
+  const auto m = hulk::ltl::make_mission_automaton(parse(chain + " & F(b & F c)"));
+  o.max_work = 5;
+  const auto mr = hulk::ltl::extract_posets(m, o);
+  EXPECT_EQ(mr.status, hulk::status::node_limit);
+  EXPECT_TRUE(mr.posets.empty());
+  EXPECT_EQ(mr.message,
+            "part 0 (!a0 U (!a1 U (!a2 U (!a3 U (!a4 U (!a5 U (!a6 U (!a7 U (!a8 U "
+            "a9))))))))) has no sound poset: stopped at max_work = 5");
+  // Longer part formulas are shortened in messages.
+  EXPECT_EQ(hulk::ltl::to_short_string(parse(chain), 20), "!a0 U (!a1 U (!a2...");
+}
+
 TEST(Escape, PrintableTextStaysOtherBytesAreEscaped) {
   using hulk::ltl::escape_text;
   EXPECT_EQ(escape_text("F (a & b)"), "F (a & b)");
