@@ -10,8 +10,9 @@
 //
 // Reading is strict. Syntax errors, duplicate keys, unknown keys, values of the wrong type
 // and missing required keys throw hulk::invalid_argument ("<file>: <path>: <what>"; a
-// syntax error or a number too large for a double gives its line and column, and bytes
-// that are not printable ASCII are quoted as \xNN), and so does any problem
+// syntax error or a number too large for a double gives its line and column; messages
+// are one line: control characters of keys and names, and the bytes of a syntax error
+// that are not printable ASCII, are written as \xNN), and so does any problem
 // hulk::scenario::validate finds. No other exception leaves the reader but std::bad_alloc.
 // The scenario is parsed into a temporary and returned whole: nothing is half-loaded.
 // Writing validates first, so that a written file always reads back, equal to what was
@@ -77,7 +78,7 @@ using hulk::scenario::detail::field;
   std::string message(path.empty() ? std::string_view("top level") : path);
   message.append(": ");
   message.append(what);
-  throw invalid_argument(message);
+  throw invalid_argument(hulk::scenario::detail::one_line(message));
 }
 
 [[noreturn]] inline void wrong_type(std::string_view path, std::string_view expected,
@@ -495,7 +496,7 @@ inline void write_task(std::ostream& os, const task& t, const std::string& inden
     std::string message = where;
     message.append(": ");
     message.append(e.what());
-    throw invalid_argument(message);
+    throw invalid_argument(hulk::scenario::detail::one_line(message));
   }
 }
 

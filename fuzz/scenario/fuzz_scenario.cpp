@@ -25,9 +25,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     s = hulk::scenario::parse_scenario(text, "input");
   } catch (const hulk::invalid_argument& e) {
-    // The message is one line that starts with the name given for the input.
+    // The message is one line, free of control characters, that starts with the name given
+    // for the input.
     const std::string_view what = e.what();
-    if (what.rfind("input: ", 0) != 0 || what.find('\n') != std::string_view::npos) {
+    bool printable = true;
+    for (const char c : what)
+      printable = printable && static_cast<unsigned char>(c) >= 0x20 && c != 0x7f;
+    if (what.rfind("input: ", 0) != 0 || !printable) {
       std::fprintf(stderr, "fuzz_scenario: a malformed message: %s\n", e.what());
       std::abort();
     }

@@ -3,7 +3,8 @@
 /// The checks a scenario passes where it enters (a file, a generator, a hand-built struct),
 /// so that later layers can trust it. `validate` throws `hulk::invalid_argument` for the
 /// first problem, with a message `<field path>: <what is wrong>` whose path is the JSON path
-/// of the field (e.g. `missions[2].tasks[0].subtasks[3].required: must be >= 1`).
+/// of the field (e.g. `missions[2].tasks[0].subtasks[3].required: must be >= 1`), on one
+/// line (control characters of quoted names are written as \xNN).
 ///
 /// Checked, in this order:
 ///  1. `name` is not empty; `actions` are non-empty, distinct and at most `max_actions`;
@@ -87,11 +88,30 @@ namespace detail {
   return out;
 }
 
+/// `text` with control characters (a newline in a name, say) written as \xNN, so that a
+/// message quoting the scenario's own text stays one line.
+[[nodiscard]] inline std::string one_line(std::string_view text) {
+  static constexpr char hex[] = "0123456789ABCDEF";
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b >= 0x20 && b != 0x7f) {
+      out.push_back(c);
+    } else {
+      out.append("\\x");
+      out.push_back(hex[b >> 4]);
+      out.push_back(hex[b & 0xf]);
+    }
+  }
+  return out;
+}
+
 [[noreturn]] inline void fail(std::string_view path, std::string_view what) {
   std::string message(path);
   message.append(": ");
   message.append(what);
-  throw invalid_argument(message);
+  throw invalid_argument(one_line(message));
 }
 
 [[nodiscard]] inline bool is_proposition_name(std::string_view name) {
