@@ -16,7 +16,8 @@
 //  - the shortest good continuation has the length of distance_to_accepting;
 //  - the mission automaton (independent parts) gives the monolithic verdict on words taken
 //    from the input bytes;
-//  - a linear extension of every extracted poset, followed by idle steps, is accepted.
+//  - a linear extension of every extracted poset, followed by idle steps, is accepted;
+//  - the HOA export (over at most 12 propositions) is one complete document.
 
 #include <cstddef>
 #include <cstdint>
@@ -32,6 +33,7 @@
 #include "hulk/core/status.hpp"
 #include "hulk/ltl/automaton.hpp"
 #include "hulk/ltl/escape.hpp"
+#include "hulk/ltl/export.hpp"
 #include "hulk/ltl/formula.hpp"
 #include "hulk/ltl/letter.hpp"
 #include "hulk/ltl/mission.hpp"
@@ -46,6 +48,7 @@ namespace ltl = hulk::ltl;
 
 constexpr std::size_t max_input = std::size_t{1} << 16;
 constexpr std::size_t max_enumerated_props = 6;  // guards checked on all 2^6 letters
+constexpr std::size_t max_exported_props = 12;   // a guard prints as up to 2^11 cubes
 constexpr std::size_t word_count = 4;
 constexpr std::size_t word_length = 6;
 
@@ -197,6 +200,13 @@ void run(const std::uint8_t* data, std::size_t size) {
   }
   check_guards(a);
   check_distance(a);
+  if (a.propositions().size() <= max_exported_props) {
+    const std::string hoa = ltl::to_hoa(a);
+    if (hoa.rfind("HOA: v1\n", 0) != 0 || hoa.size() < 8 ||
+        hoa.compare(hoa.size() - 8, 8, "--END--\n") != 0) {
+      violated("HOA export is not one document:", hoa.substr(0, 200));
+    }
+  }
 
   const ltl::mission_automaton_result mr = ltl::build_mission_automaton(f, budget);
   if (mr.dfa) {

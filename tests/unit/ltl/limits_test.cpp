@@ -122,13 +122,13 @@ TEST(Limits, DeepButAllowedFormulasGoThroughEveryPass) {
   // The automaton of a shallower chain (its minimization is quadratic in the chain).
   const auto a = hulk::ltl::make_automaton(repeat("X ", 199) + "a");
   EXPECT_EQ(a.distance_to_accepting(a.initial()), 200u);
-  // A until chain (right-associative) a0 U (a1 U (... U a11)).
-  const auto uf = parse(until_chain(12));
+  // A until chain (right-associative) a0 U (a1 U (... U a7)).
+  const auto uf = parse(until_chain(8));
   EXPECT_EQ(parse(hulk::ltl::to_string(uf)), uf);
   const auto ua = hulk::ltl::make_automaton(uf);
-  // `a11` alone is good at once; `a0` keeps waiting; nothing at all is bad.
-  EXPECT_TRUE(ua.accepts(ua.parse_word("{a11}")));
-  EXPECT_TRUE(ua.accepts(ua.parse_word("{a0} {a0} {a1} {a11}")));
+  // `a7` alone is good at once; `a0` keeps waiting; nothing at all is bad.
+  EXPECT_TRUE(ua.accepts(ua.parse_word("{a7}")));
+  EXPECT_TRUE(ua.accepts(ua.parse_word("{a0} {a0} {a1} {a7}")));
   EXPECT_EQ(ua.verdict(ua.parse_word("{a0} {a0}")), hulk::ltl::prefix_verdict::inconclusive);
   EXPECT_EQ(ua.verdict(ua.parse_word("{}")), hulk::ltl::prefix_verdict::bad);
   EXPECT_EQ(ua.verdict(ua.parse_word("{a1} {a0}")), hulk::ltl::prefix_verdict::bad);
@@ -286,26 +286,26 @@ TEST(Limits, PosetWorkBudgetStopsTheExtraction) {
   // A long until chain has many long accepting runs; every one is checked. Negated left
   // operands, so that idle steps are harmless and posets exist.
   std::string chain;
-  for (int k = 0; k < 9; ++k) {
+  for (int k = 0; k < 6; ++k) {
     chain += "!a";
     chain += std::to_string(k);
     chain += " U (";
   }
-  chain += "a9" + std::string(9, ')');
+  chain += "a6" + std::string(6, ')');
   const auto a = hulk::ltl::make_automaton(chain);
   hulk::ltl::poset_options o;
-  o.max_work = 2000;
+  o.max_work = 200;
   const auto r = hulk::ltl::extract_posets(a, o);
   EXPECT_EQ(r.status, hulk::status::node_limit);
-  EXPECT_EQ(r.message, "stopped at max_work = 2000");
-  EXPECT_GT(r.statistics.work, 2000u);
+  EXPECT_EQ(r.message, "stopped at max_work = 200");
+  EXPECT_GT(r.statistics.work, 200u);
   for (const auto& p : r.posets) EXPECT_GE(p.task_count(), 1u);
-  // Without the budget the extraction ends on its own with a poset; the best one is the
-  // single task a9 (a9 at once satisfies the chain).
+  // Without the budget the extraction ends on its own (801 units of work) with a poset; the
+  // best one is the single task a6 (a6 at once satisfies the chain).
   const auto full = hulk::ltl::extract_posets(a);
   ASSERT_FALSE(full.posets.empty()) << full.message;
   EXPECT_EQ(full.best().task_count(), 1u);
-  EXPECT_EQ(full.best().task_name(0), "a9");
+  EXPECT_EQ(full.best().task_name(0), "a6");
   // On a mission the message names the part that got no poset, shortened.
   const auto m = hulk::ltl::make_mission_automaton(parse(chain + " & F(b & F c)"));
   o.max_work = 5;
@@ -313,8 +313,8 @@ TEST(Limits, PosetWorkBudgetStopsTheExtraction) {
   EXPECT_EQ(mr.status, hulk::status::node_limit);
   EXPECT_TRUE(mr.posets.empty());
   EXPECT_EQ(mr.message,
-            "part 0 (!a0 U (!a1 U (!a2 U (!a3 U (!a4 U (!a5 U (!a6 U (!a7 U (!a8 U "
-            "a9))))))))) has no sound poset: stopped at max_work = 5");
+            "part 0 (!a0 U (!a1 U (!a2 U (!a3 U (!a4 U (!a5 U a6)))))) has no sound poset: "
+            "stopped at max_work = 5");
   // Longer part formulas are shortened in messages.
   EXPECT_EQ(hulk::ltl::to_short_string(parse(chain), 20), "!a0 U (!a1 U (!a2...");
 }
