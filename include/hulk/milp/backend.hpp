@@ -18,6 +18,8 @@ class dense_solver {
   dense_solver() = default;
   explicit dense_solver(milp_options options) : options_(options) {}
 
+  // A template only so that including this header does not compile the solver.
+  template <class = void>
   [[nodiscard]] solve_result solve(const model& m, const solver_limits& limits) const {
     const std::size_t nodes = limits.node_limit.value_or(static_cast<std::size_t>(-1));
     if (limits.time_limit) return milp::solve(m, options_, any_of(node_limit{nodes}, time_limit(*limits.time_limit)));

@@ -37,8 +37,9 @@ inline hulk::status to_status(lp_outcome o) {
 
 /// Fills x, activities, objective, and (when `with_duals`) duals and reduced costs in the
 /// model's own units and sense from an engine state.
-inline void extract_solution(const model& mdl, const scaled_model& s, const dense_simplex& lp,
-                             bool with_duals, solve_result& out) {
+template <class Simplex>
+void extract_solution(const model& mdl, const scaled_model& s, const Simplex& lp, bool with_duals,
+                      solve_result& out) {
   out.x = s.unscale_x(lp.values());
   out.row_activity = mdl.matrix * out.x;
   out.objective = mdl.evaluate(out.x);

@@ -43,7 +43,8 @@ struct agent_class {
 /// True when disjoint members can be found from `classes` so that every subteam k has
 /// need[k] covered (each agent in at most one subteam): under `covering` a member counts
 /// for every action of need[k] it can perform, under `roles` for the one it takes.
-[[nodiscard]] inline bool can_cover(std::span<const agent_class> classes,
+template <class = void>  // solves MILPs: compiled only where called
+[[nodiscard]] bool can_cover(std::span<const agent_class> classes,
                                     std::span<const capacity_vector> need, std::size_t num_actions,
                                     formation_semantics semantics) {
   const std::size_t nk = need.size(), na = num_actions;

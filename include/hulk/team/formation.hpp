@@ -85,7 +85,8 @@ inline void check_input(const formation_input& in) {
 /// Forms disjoint subteams (see the file comment). Throws `hulk::invalid_argument` for
 /// malformed input (`check_input`). `infeasible` when the lower bounds cannot be met,
 /// including when a pinned member cannot reach its subteam's next region.
-[[nodiscard]] inline formation_result form_subteams(const formation_input& in,
+template <class = void>  // solves MILPs: compiled only where called
+[[nodiscard]] formation_result form_subteams(const formation_input& in,
                                                     const formation_options& opt = {}) {
   check_input(in);
   if (!(opt.redundancy >= 0.0)) throw invalid_argument("form_subteams: redundancy must be >= 0");

@@ -56,14 +56,18 @@ enum class lp_outcome {
 /// A basis as a status per variable (structurals first, then one logical per row).
 using basis_statuses = std::vector<var_status>;
 
-class dense_simplex {
+/// The engine is a class template only so that a translation unit that includes it without
+/// solving an LP does not compile its members (with Eigen's LU, a few seconds per unit);
+/// `dense_simplex` is the one instantiation.
+template <class = void>
+class basic_dense_simplex {
  public:
   using matrix = Eigen::MatrixXd;
   using vector = Eigen::VectorXd;
   using row_major = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
   /// `a` is m x n; `cost`, `lower`, `upper` have n + m entries (structurals, then logicals).
-  dense_simplex(matrix a, vector cost, vector lower, vector upper, const lp_options& options)
+  basic_dense_simplex(matrix a, vector cost, vector lower, vector upper, const lp_options& options)
       : a_(std::move(a)),
         cost_(std::move(cost)),
         lb_(std::move(lower)),
@@ -1210,5 +1214,7 @@ class dense_simplex {
   vector saved_lb_, saved_ub_, saved_cost_;
   std::function<bool()> interrupt_;
 };
+
+using dense_simplex = basic_dense_simplex<>;
 
 }  // namespace hulk::milp::detail

@@ -157,7 +157,8 @@ inline void distribute(const std::vector<agent_group>& groups, const group_solut
 
 /// Step 1 (see the file comment). Returns T* of the pool, or infinity when even every
 /// finite pair cannot cover the deficits.
-[[nodiscard]] inline time_point least_latest_start(const formation_input& in,
+template <class = void>  // solves MILPs: compiled only where called
+[[nodiscard]] time_point least_latest_start(const formation_input& in,
                                                    const request_bounds& b,
                                                    const std::vector<std::size_t>& pool,
                                                    time_point floor, formation_result& out) {
@@ -217,7 +218,8 @@ inline void distribute(const std::vector<agent_group>& groups, const group_solut
 
 /// Covering formation, all three steps. `in` has been validated; pinned members are
 /// disjoint and can reach their subteams.
-[[nodiscard]] inline formation_result form_covering(const formation_input& in,
+template <class = void>  // solves MILPs: compiled only where called
+[[nodiscard]] formation_result form_covering(const formation_input& in,
                                                     const formation_options& opt) {
   formation_result out;
   const std::size_t n = in.caps.size(), nk = in.requests.size(), na = in.num_actions;

@@ -80,7 +80,8 @@ struct group_solution {
 };
 
 /// Solves a group problem exactly (see the file comment).
-[[nodiscard]] inline group_solution solve_groups(const group_problem& p,
+template <class = void>  // solves MILPs: compiled only where called
+[[nodiscard]] group_solution solve_groups(const group_problem& p,
                                                  group_objective objective) {
   group_solution out;
   const std::size_t ng = p.groups.size(), nk = p.num_subteams;
