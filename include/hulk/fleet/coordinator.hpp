@@ -376,12 +376,19 @@ class coordinator {
     payload.subtasks = std::move(known);
   }
 
-  /// Forwards a strategy's answer: plans, timing, the expected end.
+  /// Forwards a strategy's answer: plans, timing, the expected end. Plans for an agent the
+  /// coordinator knows failed, or outside the crew, are dropped: a failed agent is never
+  /// commanded, whatever the strategy's view of it said (the failure may be reported in the
+  /// same step), and a strategy commands only its own crew.
   void absorb(team_record& t, const coordinate::coordination_result<Dim>& res, commands<Dim>& out) {
     if (!res.replanned) return;
     stats_.local_planning.record(res.planning_time);
     std::vector<agent_id> planned;
     for (const auto& pl : res.plans) {
+      const auto it = agents_.find(pl.agent);
+      if (it == agents_.end() || it->second.failed ||
+          std::find(t.crew.begin(), t.crew.end(), pl.agent) == t.crew.end())
+        continue;
       out.plans.push_back(pl);
       planned.push_back(pl.agent);
     }
