@@ -18,7 +18,9 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -317,6 +319,32 @@ TEST(Limits, PosetWorkBudgetStopsTheExtraction) {
             "stopped at max_work = 5");
   // Longer part formulas are shortened in messages.
   EXPECT_EQ(hulk::ltl::to_short_string(parse(chain), 20), "!a0 U (!a1 U (!a2...");
+}
+
+TEST(Limits, GuardsWithManyCubesPrintUnmerged) {
+  // F(parity of a0..a10): the edge to acceptance holds on the 2^10 letters of odd weight,
+  // each its own path cube; merging them pairwise was cubic (fuzz/ltl/regressions).
+  std::string f = "a0";
+  for (int i = 1; i <= 10; ++i) {
+    std::string next = "a";
+    next += std::to_string(i);
+    next += " <-> (";
+    next += f;
+    next += ')';
+    f = std::move(next);
+  }
+  const auto a = hulk::ltl::make_automaton("F(" + f + ")");
+  const auto accept = a.accepting_state();
+  ASSERT_TRUE(accept.has_value());
+  std::optional<hulk::ltl::automaton::guard_type> g;
+  for (const auto& e : a.edges(a.initial()))
+    if (e.target == *accept) g = e.guard;
+  ASSERT_TRUE(g.has_value());
+  const auto cubes = a.cubes(*g);
+  EXPECT_EQ(cubes.size(), 1024u);
+  EXPECT_GT(cubes.size(), hulk::ltl::automaton::max_merged_cubes);
+  EXPECT_EQ(a.merged_cubes(*g).size(), cubes.size());
+  for (const auto& c : cubes) EXPECT_EQ(c.positive.size() + c.negative.size(), 11u);
 }
 
 TEST(Escape, PrintableTextStaysOtherBytesAreEscaped) {
