@@ -13,9 +13,9 @@
 // Exit code: 0 on success; 1 when there is no answer within the resources: an automaton
 // hits a limit of `automaton_options` (states, decision-diagram nodes, work), memory runs
 // out, poset extraction stops at a limit without a poset, or `poset --dot` finds no sound
-// poset; 2 for bad arguments, a bad formula (also one
-// nested deeper than `max_formula_depth`) or a bad word. Errors are one line on stderr,
-// with bytes that are not printable shown as \xNN.
+// poset; 2 for bad arguments, a bad formula (also one nested deeper than
+// `max_formula_depth`) or a bad word. Errors are one line on stderr, with bytes that are
+// not printable shown as \xNN.
 
 #include <exception>
 #include <iostream>
