@@ -169,10 +169,9 @@ TEST(MilpLimits, StopIsAskedDuringSetup) {
 }
 
 TEST(MilpLimits, LargeModelsAskTheStopEveryIteration) {
-  // m (n + m) >= 300 * 600 > 2^17: the iteration limit is met exactly, not at the next
-  // multiple of 32 pivots (deterministic, unlike a time limit).
-  const int n = HULK_TEST_CASE_DIVISOR > 1 ? 300 : 400;
-  const model m = dense_lp(n);
+  // m (n + m) = 520 * 1040 >= 2^19: asked every pivot, so the iteration limit is met
+  // exactly, not at the next multiple of 32 pivots (deterministic, unlike a time limit).
+  const model m = dense_lp(520);
   const auto r = hulk::milp::solve_lp(m, {}, hulk::iteration_limit{37});
   EXPECT_EQ(r.status, status::iteration_limit);
   EXPECT_EQ(r.iterations, 37u);
