@@ -9,9 +9,11 @@
 /// operator and its column.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "hulk/core/error.hpp"
 #include "hulk/ltl/formula.hpp"
@@ -47,6 +49,24 @@ class nnf_rewriter {
 
   formula run() {
     const node_index root = rewrite(in_.root(), false, 0, op::not_);
+    // Only a G, R or W that the result still uses counts: constant folding may drop one
+    // after it was made (`true <-> (c M d)` is `c M d`). Operands precede their operators,
+    // so one backward pass marks what the root reaches, and the smallest such node is the
+    // first one made (innermost, leftmost).
+    std::vector<char> used(out_.size(), 0);
+    used[root] = 1;
+    for (std::size_t i = out_.size(); i-- > 0;) {
+      if (!used[i]) continue;
+      const formula_node& n = out_.node(static_cast<node_index>(i));
+      if (n.left != no_node) used[n.left] = 1;
+      if (n.right != no_node) used[n.right] = 1;
+    }
+    for (auto& [node, v] : candidates_) {
+      if (used[node]) {
+        violation_ = std::move(v);
+        break;
+      }
+    }
     return out_.build(root);
   }
   [[nodiscard]] const std::optional<co_safety_violation>& violation() const { return violation_; }
@@ -100,11 +120,12 @@ class nnf_rewriter {
     return out_.binary(op::weak_until, a, b, col);
   }
 
-  // Records the first (innermost, leftmost) G, R or W that survived constant folding.
+  // Records every G, R or W made, with where it comes from (see run()).
   node_index note(node_index result, const formula_node& source, bool negated,
                   std::uint32_t neg_col, op neg_op) {
     const op kind = out_.node(result).kind;
-    if (violation_ || (kind != op::always && kind != op::release && kind != op::weak_until)) {
+    if (candidates_.count(result) != 0 ||
+        (kind != op::always && kind != op::release && kind != op::weak_until)) {
       return result;
     }
     co_safety_violation v;
@@ -131,7 +152,7 @@ class nnf_rewriter {
       v.message = written + " " + where + " becomes " + became +
                   ", which is not syntactically co-safe: " + allowed;
     }
-    violation_ = std::move(v);
+    candidates_.emplace(result, std::move(v));
     return result;
   }
 
@@ -217,6 +238,7 @@ class nnf_rewriter {
 
   const formula& in_;
   formula_builder out_;
+  std::map<node_index, co_safety_violation> candidates_;  // by output node, in order made
   std::optional<co_safety_violation> violation_;
 };
 

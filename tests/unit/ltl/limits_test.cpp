@@ -347,6 +347,26 @@ TEST(Limits, GuardsWithManyCubesPrintUnmerged) {
   for (const auto& c : cubes) EXPECT_EQ(c.positive.size() + c.negative.size(), 11u);
 }
 
+TEST(Limits, CoSafetyIgnoresOperatorsThatConstantFoldingDrops) {
+  // Found by fuzz_ltl (fuzz/ltl/regressions/cosafety_folded_equiv.ltl): `true <-> x` is x,
+  // but the negated side !x = !c W !d was reported although folding drops it.
+  const auto f = parse("true <-> (c M d)");
+  EXPECT_FALSE(hulk::ltl::find_co_safety_violation(f).has_value());
+  EXPECT_EQ(hulk::ltl::to_sc_ltl(f), parse("c M d"));
+  EXPECT_EQ(hulk::ltl::make_automaton(f).state_count(),
+            hulk::ltl::make_automaton("c M d").state_count());
+  // With `false` the negated side is what remains: W, at the column of M.
+  const auto v = hulk::ltl::find_co_safety_violation(parse("false <-> (c M d)"));
+  ASSERT_TRUE(v.has_value());
+  EXPECT_EQ(v->offending, hulk::ltl::op::weak_until);
+  EXPECT_EQ(v->column, 14u);
+  // The reported violation is still the innermost, leftmost one that remains.
+  const auto w = hulk::ltl::find_co_safety_violation(parse("(true | G a) & F(b R c) & G d"));
+  ASSERT_TRUE(w.has_value());
+  EXPECT_EQ(w->offending, hulk::ltl::op::release);
+  EXPECT_EQ(w->column, 20u) << "not the G at column 9, which `true |` drops";
+}
+
 TEST(Escape, PrintableTextStaysOtherBytesAreEscaped) {
   using hulk::ltl::escape_text;
   EXPECT_EQ(escape_text("F (a & b)"), "F (a & b)");
