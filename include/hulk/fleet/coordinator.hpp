@@ -22,7 +22,8 @@
 ///     subteams are given to the planner as existing subteams it may extend; the others
 ///     dissolve when their task ends. Subteams still forming (not started) are replaced by
 ///     the new plan. Tasks the planner reports beyond the usable fleet are failed (agents
-///     never recover), with their dependents.
+///     never recover), with their dependents; so are the ready tasks when nothing executes
+///     and the planner forms no subteam at all (no later plan could).
 ///  4. A forming subteam begins its next task when every member has joined (an agent
 ///     planned from a subteam still executing joins when that task ends), every
 ///     predecessor of the task is finished, and every subteam holding a task that must
@@ -582,20 +583,38 @@ class coordinator {
     tr.text = plan.message;
     emit(std::move(tr));
     // Tasks beyond the usable fleet can never be done: agents do not recover.
-    for (task_id t : plan.unassignable) {
-      if (graph_.state(t) != task::task_state::pending) continue;
-      for (task_id f : graph_.fail(t, "needs more capable agents than the fleet has left")) {
-        ++stats_.tasks_failed;
-        trace_record ft;
-        ft.what = trace_record::kind::task_failed;
-        ft.time = now_;
-        ft.task = f;
-        ft.text = graph_.failure_reason(f);
-        emit(std::move(ft));
-        check_mission(graph_.mission(f));
-      }
+    for (task_id t : plan.unassignable)
+      if (graph_.state(t) == task::task_state::pending) fail_task(t, "needs more capable agents than the fleet has left");
+    // Nothing executes, so every usable agent was free, and the planner found no subteams for
+    // any pending task: agents never recover, so no later plan will either (e.g. a together
+    // pair whose members need the same last capable agent at once). Fail the ready tasks
+    // (their dependents follow) rather than wait for ever.
+    if (plan.status == hulk::status::infeasible && plan.teams.empty() && !any_executing()) {
+      const std::vector<task_id> open(graph_.unfinished().begin(), graph_.unfinished().end());
+      for (task_id t : open)
+        if (graph_.is_ready(t)) fail_task(t, "no subteams can be formed for it from the agents left, with every one free");
     }
     apply_plan(plan, out);
+  }
+
+  [[nodiscard]] bool any_executing() const {
+    for (const auto& [id, t] : teams_)
+      if (t.current.valid()) return true;
+    return false;
+  }
+
+  /// Fails a pending task and what depends on it, with the reason, in the trace.
+  void fail_task(task_id t, const std::string& reason) {
+    for (task_id f : graph_.fail(t, reason)) {
+      ++stats_.tasks_failed;
+      trace_record ft;
+      ft.what = trace_record::kind::task_failed;
+      ft.time = now_;
+      ft.task = f;
+      ft.text = graph_.failure_reason(f);
+      emit(std::move(ft));
+      check_mission(graph_.mission(f));
+    }
   }
 
   void apply_plan(const fleet_plan& plan, commands<Dim>& out) {

@@ -75,6 +75,20 @@ TEST(CoordinatorFuzzReplay, NoPlanForAnAgentReportedFailed) {
   EXPECT_TRUE(r.bad.empty()) << lines(r.bad);
 }
 
+// Regression (fuzz/coordinator/regressions/together_pair_without_a_formable_team): release
+// the together pair F(a & b) (a: two delivery agents, b: one grasping agent); agents 4, 1
+// and 0 fail, leaving 2 {delivery, grasping} and 3 {perception, delivery}. Each task alone
+// is within the fleet, so the planner names neither unassignable, but the pair needs agent 2
+// in both subteams at once: no plan ever forms, and the mission stayed running for ever. It
+// is failed now, with a reason, once nothing executes and the planner forms no subteam.
+TEST(CoordinatorFuzzReplay, TogetherPairWithoutAFormableTeamFails) {
+  const std::vector<std::uint8_t> s = {0, 44, 0, 122, 11, 251, 1, 2};
+  const auto r = coordinator_stream::run(s);
+  EXPECT_TRUE(r.bad.empty()) << lines(r.bad);
+  EXPECT_EQ(r.released, 1u);
+  EXPECT_EQ(r.failed, 1u);
+}
+
 TEST(CoordinatorFuzzReplay, TheTraceCheckCatchesViolations) {
   using kind = hulk::fleet::trace_record::kind;
   auto record = [](kind k, unsigned task, unsigned agent) {
