@@ -2,7 +2,8 @@
 # ctest runs each once, briefly, as a smoke test (label "bench"); real measurements are
 # taken by running the binaries directly (see README).
 find_package(benchmark REQUIRED)
-set(HULK_BENCH_SMOKE_FILTER "." CACHE STRING "Benchmarks the ctest smoke run covers")
+# The smoke run leaves out BM_LargeLp (one 2000 x 2000 solve, ~20 s): run it directly.
+set(HULK_BENCH_SMOKE_FILTER "-BM_LargeLp" CACHE STRING "Benchmarks the ctest smoke run covers (a Google Benchmark filter; '-' negates)")
 file(GLOB _bench_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach(_dir ${_bench_dirs})
   if(IS_DIRECTORY "${_dir}")
