@@ -84,14 +84,23 @@ class formula_parser {
     throw parse_error(message, 0, column);
   }
 
+  // Appends instead of `"'" + std::string(...)`: g++ 12 -O3 gives a false -Wrestrict on
+  // a literal plus a string temporary.
+  static std::string quoted(std::string_view text, std::string_view before = "'") {
+    std::string out(before);
+    out.append(text);
+    out.push_back('\'');
+    return out;
+  }
+
   static std::string describe(const token& t) {
     switch (t.kind) {
       case tok::end:
         return "end of formula";
       case tok::ident:
-        return "proposition '" + std::string(t.text) + "'";
+        return quoted(t.text, "proposition '");
       default:
-        return "'" + std::string(t.text) + "'";
+        return quoted(t.text);
     }
   }
 
@@ -279,7 +288,7 @@ class formula_parser {
         return left;
     }
     const std::uint32_t col = column();
-    const std::string name = "'" + std::string(token_.text) + "'";
+    const std::string name = quoted(token_.text);
     advance();
     const nesting_guard guard(*this, col);
     return binary(kind, left, operand_after(name, &formula_parser::parse_binary_temporal), col);
@@ -304,7 +313,7 @@ class formula_parser {
         return parse_atom();
     }
     const std::uint32_t col = column();
-    const std::string name = "'" + std::string(token_.text) + "'";
+    const std::string name = quoted(token_.text);
     advance();
     const nesting_guard guard(*this, col);
     return unary(kind, operand_after(name, &formula_parser::parse_unary), col);
