@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # fuzz/run.sh BUILD_DIR [SECONDS] [JOBS]: runs every fuzzer built in BUILD_DIR/fuzz for
 # SECONDS each (default 60), JOBS at a time (default 2), starting from its committed seed
-# corpus and regressions, with its dictionary fuzz/<name>/<name>.dict if there is one.
+# corpus and regressions, with its dictionary fuzz/<name>/<name>.dict and the extra
+# libFuzzer flags of fuzz/<name>/libfuzzer.flags (one line) if there are such files.
 # Fails on any crash, sanitizer report, leak, timeout (10 s per input) or out-of-memory
 # (2 GB). Prints the executions per target; a finding is left in
 # BUILD_DIR/fuzz/work/<target>/ as crash-*, leak-*, timeout-* or oom-*.
@@ -28,6 +29,10 @@ run_one() {
   local seeds=() extra=()
   for d in "$dir/corpus" "$dir/regressions"; do [ -d "$d" ] && seeds+=("$d"); done
   [ -f "$dir/${name#fuzz_}.dict" ] && extra+=("-dict=$dir/${name#fuzz_}.dict")
+  if [ -f "$dir/libfuzzer.flags" ]; then
+    read -r -a flags < "$dir/libfuzzer.flags"
+    extra+=("${flags[@]}")
+  fi
   (cd "$work" && "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 "${extra[@]}" corpus "${seeds[@]}" > log.txt 2>&1)
   local rc=$?
