@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "hulk/core/error.hpp"
+#include "hulk/core/escape.hpp"
 #include "hulk/scenario/scenario.hpp"
 #include "hulk/scenario/validate.hpp"
 
@@ -78,7 +79,7 @@ using hulk::scenario::detail::field;
   std::string message(path.empty() ? std::string_view("top level") : path);
   message.append(": ");
   message.append(what);
-  throw invalid_argument(hulk::scenario::detail::one_line(message));
+  throw invalid_argument(hulk::one_line(message));
 }
 
 [[noreturn]] inline void wrong_type(std::string_view path, std::string_view expected,
@@ -298,23 +299,6 @@ inline scenario read_root(const json& v) {
   return s;
 }
 
-/// `text` with bytes outside printable ASCII written as \xNN, so that an error message quoting
-/// a file's bytes stays one printable line.
-[[nodiscard]] inline std::string printable(std::string_view text) {
-  static constexpr char hex[] = "0123456789ABCDEF";
-  std::string out;
-  for (const char c : text) {
-    const auto b = static_cast<unsigned char>(c);
-    if (b >= 0x20 && b < 0x7f) {
-      out.push_back(c);
-    } else {
-      out.append("\\x");
-      out.push_back(hex[b >> 4]);
-      out.push_back(hex[b & 0xf]);
-    }
-  }
-  return out;
-}
 
 /// " (JSON has no NaN or Infinity ...)" when the byte nlohmann stopped at (1-based `byte`)
 /// ends one of the non-JSON number spellings that other writers produce; "" otherwise.
@@ -415,7 +399,7 @@ inline json parse_json(std::string_view text) {
     if (const auto at = what.find(marker); at != std::string_view::npos)
       what.remove_prefix(at + marker.size());
     std::string message = "not valid JSON: ";
-    message.append(printable(what));
+    message.append(hulk::escape_text(what));
     message.append(non_json_number_hint(text, e.byte));
     throw invalid_argument(message);
   } catch (const json::out_of_range& e) {
@@ -423,12 +407,12 @@ inline json parse_json(std::string_view text) {
     std::string_view what = e.what();
     const std::string_view marker = "number overflow parsing '";
     const auto at = what.find(marker);
-    if (at == std::string_view::npos) throw invalid_argument("not valid JSON: " + printable(what));
+    if (at == std::string_view::npos) throw invalid_argument("not valid JSON: " + hulk::escape_text(what));
     std::string_view number = what.substr(at + marker.size());
     if (!number.empty() && number.back() == '\'') number.remove_suffix(1);
     std::string message = "not valid JSON: ";
     message.append(number_position(text, number));
-    message.append(printable(number));
+    message.append(hulk::escape_text(number));
     message.append(" is too large for a double (the largest is about 1.8e308)");
     throw invalid_argument(message);
   }
@@ -496,7 +480,7 @@ inline void write_task(std::ostream& os, const task& t, const std::string& inden
     std::string message = where;
     message.append(": ");
     message.append(e.what());
-    throw invalid_argument(hulk::scenario::detail::one_line(message));
+    throw invalid_argument(hulk::one_line(message));
   }
 }
 

@@ -25,7 +25,7 @@
 
 #include "hulk/core/error.hpp"
 #include "hulk/ltl.hpp"
-#include "hulk/ltl/escape.hpp"
+#include "hulk/core/escape.hpp"
 
 namespace {
 
@@ -88,7 +88,7 @@ int run(int argc, char** argv) {
   const std::string command = argv[1];
   if (command != "accepts" && command != "verdict" && command != "automaton" &&
       command != "poset") {
-    throw usage_error{"unknown command '" + hulk::ltl::escape_text(command) + "'"};
+    throw usage_error{"unknown command '" + hulk::escape_text(command) + "'"};
   }
   if (argc < 3) throw usage_error{command + " needs a FORMULA"};
   const hulk::ltl::formula f = parse_formula(argv[2]);
@@ -107,7 +107,7 @@ int run(int argc, char** argv) {
   if (argc > 4) throw usage_error{"too many arguments"};
   if (command == "automaton") {
     if (!format.empty() && format != "--hoa" && format != "--dot") {
-      throw usage_error{"automaton takes --hoa or --dot, not '" + hulk::ltl::escape_text(format) +
+      throw usage_error{"automaton takes --hoa or --dot, not '" + hulk::escape_text(format) +
                         "'"};
     }
     hulk::ltl::automaton_result r = [&] {
@@ -127,7 +127,7 @@ int run(int argc, char** argv) {
   }
   if (command == "poset") {
     if (!format.empty() && format != "--json" && format != "--dot") {
-      throw usage_error{"poset takes --json or --dot, not '" + hulk::ltl::escape_text(format) +
+      throw usage_error{"poset takes --json or --dot, not '" + hulk::escape_text(format) +
                         "'"};
     }
     const auto m = mission_of(f);
@@ -150,7 +150,7 @@ int run(int argc, char** argv) {
     std::cout << "]}\n";
     return exit_ok;
   }
-  throw usage_error{"unknown command '" + hulk::ltl::escape_text(command) + "'"};
+  throw usage_error{"unknown command '" + hulk::escape_text(command) + "'"};
 }
 
 }  // namespace
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
   } catch (const hulk::error& e) {
     std::cerr << "ltl_tool: " << e.what() << "\n";
   } catch (const std::exception& e) {
-    std::cerr << "ltl_tool: " << hulk::ltl::escape_text(e.what()) << "\n";
+    std::cerr << "ltl_tool: " << hulk::escape_text(e.what()) << "\n";
   }
   return exit_bad_input;
 }

@@ -32,7 +32,7 @@
 #include "hulk/core/error.hpp"
 #include "hulk/core/status.hpp"
 #include "hulk/ltl/automaton.hpp"
-#include "hulk/ltl/escape.hpp"
+#include "hulk/core/escape.hpp"
 #include "hulk/ltl/export.hpp"
 #include "hulk/ltl/formula.hpp"
 #include "hulk/ltl/letter.hpp"
@@ -53,7 +53,7 @@ constexpr std::size_t word_count = 4;
 constexpr std::size_t word_length = 6;
 
 [[noreturn]] void violated(const char* what, const std::string& detail = {}) {
-  std::fprintf(stderr, "fuzz_ltl: %s %s\n", what, ltl::escape_text(detail).c_str());
+  std::fprintf(stderr, "fuzz_ltl: %s %s\n", what, hulk::escape_text(detail).c_str());
   std::abort();
 }
 
@@ -69,7 +69,7 @@ ltl::automaton_options small_budget() {
 void check_message(const hulk::parse_error& e, std::string_view text) {
   const std::string_view m = e.what();
   for (std::size_t pos = 0; pos < m.size();) {
-    const std::size_t n = ltl::printable_utf8_length(m, pos);
+    const std::size_t n = hulk::printable_utf8_length(m, pos);
     if (n == 0) violated("unprintable byte in a parse error message:", std::string(m));
     pos += n;
   }

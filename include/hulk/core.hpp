@@ -10,6 +10,7 @@
 #include "hulk/core/capacity.hpp"
 #include "hulk/core/concepts.hpp"
 #include "hulk/core/error.hpp"
+#include "hulk/core/escape.hpp"
 #include "hulk/core/ids.hpp"
 #include "hulk/core/observer.hpp"
 #include "hulk/core/status.hpp"

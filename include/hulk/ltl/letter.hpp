@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "hulk/core/error.hpp"
-#include "hulk/ltl/escape.hpp"
+#include "hulk/core/escape.hpp"
 
 namespace hulk::ltl {
 

@@ -15,7 +15,7 @@
 /// the same conjunction parenthesized in groups, `(F p1 & ... & F p500) & (...)`, is not.
 /// A formula past the limit throws `hulk::parse_error` naming the limit, with the column of
 /// the operator or parenthesis where it was exceeded. Bytes that are not printable are
-/// shown as `\xNN` in messages (see escape.hpp).
+/// shown as `\xNN` in messages (see core/escape.hpp).
 
 #include <cstddef>
 #include <cstdint>
@@ -23,7 +23,7 @@
 #include <string_view>
 
 #include "hulk/core/error.hpp"
-#include "hulk/ltl/escape.hpp"
+#include "hulk/core/escape.hpp"
 #include "hulk/ltl/formula.hpp"
 
 namespace hulk::ltl {

@@ -37,6 +37,7 @@
 
 #include "hulk/core/action.hpp"
 #include "hulk/core/error.hpp"
+#include "hulk/core/escape.hpp"
 #include "hulk/ltl/formula.hpp"
 #include "hulk/ltl/nnf.hpp"
 #include "hulk/ltl/parser.hpp"
@@ -88,30 +89,11 @@ namespace detail {
   return out;
 }
 
-/// `text` with control characters (a newline in a name, say) written as \xNN, so that a
-/// message quoting the scenario's own text stays one line.
-[[nodiscard]] inline std::string one_line(std::string_view text) {
-  static constexpr char hex[] = "0123456789ABCDEF";
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto b = static_cast<unsigned char>(c);
-    if (b >= 0x20 && b != 0x7f) {
-      out.push_back(c);
-    } else {
-      out.append("\\x");
-      out.push_back(hex[b >> 4]);
-      out.push_back(hex[b & 0xf]);
-    }
-  }
-  return out;
-}
-
 [[noreturn]] inline void fail(std::string_view path, std::string_view what) {
   std::string message(path);
   message.append(": ");
   message.append(what);
-  throw invalid_argument(one_line(message));
+  throw invalid_argument(hulk::one_line(message));
 }
 
 [[nodiscard]] inline bool is_proposition_name(std::string_view name) {

@@ -6,7 +6,7 @@
 #include <hulk/core/error.hpp>
 #include <hulk/core/status.hpp>
 #include <hulk/ltl/automaton.hpp>
-#include <hulk/ltl/escape.hpp>
+#include <hulk/core/escape.hpp>
 #include <hulk/ltl/formula.hpp>
 #include <hulk/ltl/letter.hpp>
 #include <hulk/ltl/mission.hpp>
@@ -368,7 +368,7 @@ TEST(Limits, CoSafetyIgnoresOperatorsThatConstantFoldingDrops) {
 }
 
 TEST(Escape, PrintableTextStaysOtherBytesAreEscaped) {
-  using hulk::ltl::escape_text;
+  using hulk::escape_text;
   EXPECT_EQ(escape_text("F (a & b)"), "F (a & b)");
   EXPECT_EQ(escape_text(std::string("a\0b", 3)), "a\\x00b");
   EXPECT_EQ(escape_text("a\nb\x7f"), "a\\x0ab\\x7f");

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "hulk/core/error.hpp"
+#include "hulk/core/escape.hpp"
 #include "hulk/core/units.hpp"
 #include "hulk/milp/budget.hpp"
 #include "hulk/milp/model.hpp"
@@ -128,26 +129,15 @@ class mps_parser {
   }
 
   // Built by appends: `"'" + std::string(s) + "'"` trips g++ 12's false -Wrestrict at -O3.
-  // Bytes outside printable ASCII are written as \xNN, so that a message quoting a binary
-  // file stays one printable line.
+  // The text is escaped (core/escape.hpp), so a message quoting a binary file stays one
+  // printable line.
   static std::string quoted(std::string_view s) {
-    static constexpr char hex[] = "0123456789ABCDEF";
-    std::string q;
-    q.reserve(s.size() + 2);
-    q.push_back('\'');
-    for (const char c : s) {
-      const auto b = static_cast<unsigned char>(c);
-      if (b >= 0x20 && b < 0x7f) {
-        q.push_back(c);
-      } else {
-        q.append("\\x");
-        q.push_back(hex[b >> 4]);
-        q.push_back(hex[b & 0xf]);
-      }
-    }
+    std::string q(1, '\'');
+    q.append(escape_text(s));
     q.push_back('\'');
     return q;
   }
+
 
   // ---- sections -------------------------------------------------------------------------
   void section_line() {

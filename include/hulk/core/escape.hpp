@@ -4,14 +4,15 @@
 /// well-formed UTF-8 characters stay as they are, every other byte (controls, NUL, DEL,
 /// stray or overlong UTF-8 bytes, encoded surrogates) is written `\xNN`, and a backslash is
 /// doubled, so that a message is one line that cannot be cut short or mistaken for terminal
-/// control.
+/// control. Every reader and tool of hulk (formulas, words, MPS files, scenario files)
+/// quotes user text in its errors through `escape_text`.
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 
-namespace hulk::ltl {
+namespace hulk {
 
 /// Length of the well-formed UTF-8 character (RFC 3629, Sec. 4) at `text[pos]` that is not
 /// a control character, or 0.
@@ -46,12 +47,14 @@ namespace hulk::ltl {
 }
 
 /// `text` with every byte that is not printable written `\xNN` (see the file comment).
-[[nodiscard]] inline std::string escape_text(std::string_view text) {
+/// With `double_backslash = false` a backslash stays single, so the function can be applied
+/// again to a message that already holds escapes (`one_line` below) without changing them.
+[[nodiscard]] inline std::string escape_text(std::string_view text, bool double_backslash = true) {
   static constexpr char hex[] = "0123456789abcdef";
   std::string out;
   out.reserve(text.size());
   for (std::size_t pos = 0; pos < text.size();) {
-    if (text[pos] == '\\') {
+    if (text[pos] == '\\' && double_backslash) {
       out += "\\\\";
       ++pos;
       continue;
@@ -73,9 +76,12 @@ namespace hulk::ltl {
 
 /// The character at `text[pos]` for a message: a whole printable UTF-8 character, or one
 /// byte escaped as `\xNN`.
+/// A whole message made one printable line: as `escape_text`, backslashes kept.
+[[nodiscard]] inline std::string one_line(std::string_view message) { return escape_text(message, false); }
+
 [[nodiscard]] inline std::string escape_character_at(std::string_view text, std::size_t pos) {
   const std::size_t length = printable_utf8_length(text, pos);
   return escape_text(text.substr(pos, length == 0 ? 1 : length));
 }
 
-}  // namespace hulk::ltl
+}  // namespace hulk
