@@ -2,6 +2,9 @@ find_package(GTest REQUIRED)
 
 # Unit and property tests: one binary per module folder, e.g. tests/unit/milp/*.cpp ->
 # test_unit_milp. Adding a module means adding a folder.
+set(_hulk_sanitize_at_O0 test_unit_assign test_unit_core test_unit_ltl test_unit_scenario
+  test_unit_sim test_unit_task test_unit_team test_property_assign test_property_ltl
+  test_property_task)
 foreach(_kind unit property)
   file(GLOB _module_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_kind}/*")
   foreach(_dir ${_module_dirs})
@@ -15,6 +18,12 @@ foreach(_kind unit property)
           # Under ASan + UBSan (-O1, ~30x slower) the slowest randomized tests run the same
           # code paths on a quarter of their cases; the Release run keeps every case.
           HULK_TEST_CASE_DIVISOR=$<IF:$<BOOL:${HULK_SANITIZE}>,4,1>)
+        # Under the sanitizers, binaries that run in seconds are built at -O0 (half the
+        # compile time of -O1); the slow ones (fleet, coordinate, milp, baseline and their
+        # property tests) keep -O1 so that their sanitized runs stay short.
+        if(HULK_SANITIZE AND _name IN_LIST _hulk_sanitize_at_O0)
+          target_compile_options(${_name} PRIVATE -O0)
+        endif()
         add_test(NAME ${_name} COMMAND ${_name})
         set_tests_properties(${_name} PROPERTIES LABELS "${_kind};${_module}")
       endif()
@@ -39,6 +48,9 @@ if(_static_sources)
   add_library(test_static OBJECT ${_static_sources})
   target_link_libraries(test_static PRIVATE hulk_dev)
   set_target_properties(test_static PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  if(HULK_SANITIZE)
+    target_compile_options(test_static PRIVATE -O0)  # compiling is the test
+  endif()
 endif()
 
 # Compile-fail tests: each file is one misuse; its first line `// expect: <regex>` names the
@@ -60,6 +72,9 @@ endforeach()
 # Two translation units including every header: catches missing `inline` and ODR breaks.
 add_executable(test_link link/main.cpp link/other.cpp)
 target_link_libraries(test_link PRIVATE hulk_dev)
+if(HULK_SANITIZE)
+  target_compile_options(test_link PRIVATE -O0)  # compiling and linking is the test
+endif()
 set_target_properties(test_link PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME test_link COMMAND test_link)
 set_tests_properties(test_link PROPERTIES LABELS "link")
