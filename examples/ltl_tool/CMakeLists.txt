@@ -80,6 +80,19 @@ ltl_tool_check(poset_limit 1 "" "^ltl_tool: no answer within the limits: part 0 
   poset "F(${_wide})")
 ltl_tool_check(automaton_limit 1 "" "^ltl_tool: no answer within the limits: the formula needs more than max_variables = 4096"
   automaton "F(${_wide})")
+
+# The issue's conjunction of 40 eventualities F p0 & ... & F p39: one state of its monolithic
+# automaton has 2^40 transition paths, so the decision-diagram budget stops it (about 2 s and
+# 257 MB in Release; the sanitizer stage skips it), while its posets come at once, one
+# independent part per eventuality.
+set(_forty "F p0")
+foreach(_k RANGE 1 39)
+  string(APPEND _forty " & F p${_k}")
+endforeach()
+ltl_tool_check(forty_eventualities_automaton 1 "" "^ltl_tool: no answer within the limits: .*max_bdd_nodes = 4194304"
+  automaton "${_forty}")
+set_tests_properties(example_ltl_tool_forty_eventualities_automaton PROPERTIES LABELS "example;long_example")
+ltl_tool_check(forty_eventualities_poset 0 "p39" "" poset "${_forty}")
 string(ASCII 1 _soh)
 ltl_tool_check(unprintable_byte 2 "" "^ltl_tool: formula: column 5: unexpected character '.x01'\n$"
   verdict "a & ${_soh}" "-")
