@@ -137,6 +137,13 @@ inline constexpr std::size_t max_cuts_per_round = 50;
 /// `try_near_integral`: how far from integers an LP point may be, and how often it runs.
 inline constexpr double near_integral_distance = 1e-3;
 inline constexpr std::size_t near_integral_attempts = 20;
+/// Integer columns within this of integers are taken as exactly integral by `try_integral`;
+/// farther (up to the integrality tolerance) the continuous columns are recomputed.
+inline constexpr double exact_integrality = 1e-9;
+/// Row violation (relative to 1 + |activity|) below which `offer_incumbent` takes a point
+/// as it is; above it, and within the acceptance tolerance 1e-6, continuous columns are
+/// recomputed by the clean-up LP.
+inline constexpr double exact_feasibility = 1e-9;
 
 /// The branch-and-bound search over one scaled model.
 template <class Stop, class Observer>
@@ -189,6 +196,7 @@ class branch_and_bound {
     try_integral("root");
     if (opt_.cuts && !int_cols_.empty()) {
       const cut_result cr = add_root_cuts(root_obj);
+      root_cuts_ = cuts_in_lp_;
       if (cr.outcome == lp_outcome::interrupted) return finish(stop_status_);
       if (cr.outcome != lp_outcome::optimal) {
         // The cut loop lost the LP (numerically, or cuts made it infeasible, which valid
@@ -646,12 +654,37 @@ class branch_and_bound {
   bool try_integral(const char* source) {
     const auto& x = lp_.values();
     strict_integrality_ = false;
+    inexact_integrality_ = false;
     rejected_integral_ = false;
     for (int j : int_cols_)
       if (fractionality(x[j]) > opt_.integrality_tolerance) return false;
     Eigen::VectorXd xs = x.head(n_);
-    for (int j : int_cols_) xs[j] = std::round(xs[j]);
-    offer_incumbent(s_.unscale_x(xs), source);
+    bool exact = true;
+    for (int j : int_cols_) {
+      exact = exact && fractionality(xs[j]) <= exact_integrality;
+      xs[j] = std::round(xs[j]);
+    }
+    if (exact || static_cast<int>(int_cols_.size()) == n_) {
+      offer_incumbent(s_.unscale_x(xs), source);
+    } else if (auto completed = complete_continuous(s_.unscale_x(xs))) {
+      // Integers a hair off (a cut's safety margin, LP tolerances): the LP's continuous
+      // values belong to that relaxed point and could score a hair better than any
+      // feasible point; the clean-up LP gives the continuous columns for the rounded
+      // integers instead. If that point scores worse than the node's bound, the node may
+      // hold a better one (another integer point the relaxed vertex sits next to): it is
+      // branched on its inexact columns rather than closed (`inexact_integrality_`).
+      offer_incumbent(*completed, source);
+      const double value = s_.sign * mdl_.objective.dot(*completed);
+      if (!last_offer_infeasible_ && value > lp_.objective() + tolerance(value)) {
+        for (int j : int_cols_)
+          if (fractionality(x[j]) > exact_integrality && branchable(j, x[j])) {
+            inexact_integrality_ = true;
+            return false;
+          }
+      }
+    } else {
+      last_offer_infeasible_ = true;
+    }
     if (last_offer_infeasible_) {
       rejected_integral_ = true;
       for (int j : int_cols_)
@@ -690,7 +723,8 @@ class branch_and_bound {
   /// Whether column j is a branching candidate at value `v` (see `try_integral`).
   [[nodiscard]] bool branch_candidate(int j, double v) const {
     return fractionality(v) > opt_.integrality_tolerance ||
-           (strict_integrality_ && rounding_matters(j, v) && branchable(j, v));
+           (strict_integrality_ && rounding_matters(j, v) && branchable(j, v)) ||
+           (inexact_integrality_ && fractionality(v) > exact_integrality && branchable(j, v));
   }
 
   /// An LP point whose integer columns are all within `near_integral_distance` of integers
@@ -714,6 +748,14 @@ class branch_and_bound {
       offer_incumbent(rounded, "near-integral");
       return;
     }
+    if (auto completed = complete_continuous(rounded)) offer_incumbent(*completed, "near-integral");
+  }
+
+  /// The clean-up LP: with the integer columns fixed at `rounded` (model units), one LP over
+  /// the model's own rows (no cuts) gives the best continuous columns; nothing if that LP is
+  /// not solved to optimality (the rounded integers admit no feasible point).
+  [[nodiscard]] std::optional<Eigen::VectorXd> complete_continuous(
+      const Eigen::VectorXd& rounded) const {
     model fixed = mdl_;
     for (int j : int_cols_) {
       fixed.col_lower[j] = std::round(rounded[j]);
@@ -721,10 +763,10 @@ class branch_and_bound {
     }
     fixed.integer.clear();
     const solve_result lp = solve_lp(fixed, opt_.lp);
-    if (lp.status != hulk::status::optimal) return;
+    if (lp.status != hulk::status::optimal) return std::nullopt;
     Eigen::VectorXd completed = lp.x;
     for (int j : int_cols_) completed[j] = std::round(completed[j]);
-    offer_incumbent(completed, "near-integral");
+    return completed;
   }
 
   /// Accepts a point (in model units) if it is feasible for the original model and better.
@@ -740,9 +782,25 @@ class branch_and_bound {
         return false;
     }
     const Eigen::VectorXd act = mdl_.matrix * x;
+    bool exact = true;
     for (Eigen::Index i = 0; i < act.size(); ++i) {
-      const double tol = feas_tol * (1.0 + std::abs(act[i]));
+      const double scale = 1.0 + std::abs(act[i]);
+      const double tol = feas_tol * scale;
       if (act[i] < mdl_.row_lower[i] - tol || act[i] > mdl_.row_upper[i] + tol) return false;
+      exact = exact && act[i] >= mdl_.row_lower[i] - exact_feasibility * scale &&
+              act[i] <= mdl_.row_upper[i] + exact_feasibility * scale;
+    }
+    // A point that meets some row only within the loose tolerance (rounded integers next to
+    // continuous values of the unrounded LP point) can score a hair better than every
+    // feasible point; with continuous columns, the clean-up LP recomputes them for its
+    // integers and that point is offered instead.
+    if (!exact && static_cast<int>(int_cols_.size()) < n_ && !cleaning_up_) {
+      cleaning_up_ = true;
+      const auto completed = complete_continuous(x);
+      const bool accepted = completed && offer_incumbent(*completed, source);
+      cleaning_up_ = false;
+      if (!completed) last_offer_infeasible_ = true;
+      return accepted;
     }
     last_offer_infeasible_ = false;
     const double value = s_.sign * mdl_.objective.dot(x);
@@ -1019,6 +1077,7 @@ class branch_and_bound {
     for (int j = 0; j < n_; ++j) lp_.set_bounds(j, root_lb_[j], root_ub_[j]);
     applied_.clear();
     cuts_in_lp_ = 0;
+    root_cuts_ = 0;
   }
 
   /// The root cut loop. Each round separates Gomory mixed-integer cuts from the tableau rows
@@ -1026,31 +1085,36 @@ class branch_and_bound {
   /// model's rows (detail/cuts.hpp); every cut passes `finish_cut` (dynamism, density,
   /// efficacy). Selection follows Achterberg 2007, Sec. 8.9: by efficacy, skipping a cut
   /// nearly parallel to one already taken this round or in the LP, at most
-  /// `max_cuts_per_round` a round and `cut_max_rows_factor` times the rows in all.
+  /// `max_cuts_per_round` a round.
   ///
-  /// Stop rules (so that cuts never cost more than they give): no cut found; the total
-  /// limit reached; the bound stalled, i.e. the last `cut_stall_rounds` rounds together
-  /// raised it by less than `cut_stall_fraction` of the gap to the incumbent (of max(1,
-  /// |bound|) without one). At the end cuts that are not binding leave the LP, so that
-  /// node LPs stay small.
+  /// The pool is aged as in Achterberg 2007, Sec. 8.9 (there with an age limit; here of
+  /// one round): after each round's LP, the cuts that are not binding (basic, with slack)
+  /// leave the LP, so `cut_max_rows_factor` bounds the cuts held at once, not those ever
+  /// tried, and later rounds still have room where the bound keeps rising.
+  ///
+  /// Stop rules (so that cuts never cost more than they give): `cut_rounds` rounds; no cut
+  /// found; `cut_rounds * max_cuts_per_round` cuts added in all; no room left in the LP; the
+  /// bound stalled (see `stalled`).
   cut_result add_root_cuts(double root_obj) {
     const int n = n_;
     double obj = root_obj;
     std::vector<double> history{obj};
-    const std::size_t total_limit =
-        std::min(opt_.cut_rounds * max_cuts_per_round,
-                 std::max<std::size_t>(
-                     20, static_cast<std::size_t>(opt_.cut_max_rows_factor * original_rows())));
-    std::vector<Eigen::VectorXd> directions;  // unit normals of the cuts in the LP
+    const std::size_t total_limit = opt_.cut_rounds * max_cuts_per_round;
+    const std::size_t held_limit = std::max<std::size_t>(
+        20, static_cast<std::size_t>(opt_.cut_max_rows_factor * original_rows()));
+    // Unit normals of the cuts in the LP, in the order of their rows (row original_rows() + k).
+    std::vector<Eigen::VectorXd> directions;
     std::size_t added = 0;
     for (std::size_t round = 0; round < opt_.cut_rounds; ++round) {
       if (check_stop()) break;
+      const std::size_t room = std::min({max_cuts_per_round, total_limit - added,
+                                         held_limit - std::min(held_limit, directions.size())});
+      if (room == 0) break;
       std::vector<cut_candidate> cuts = separate_cuts();
       if (cuts.empty()) break;
       std::stable_sort(
           cuts.begin(), cuts.end(),
           [](const cut_candidate& a, const cut_candidate& b) { return a.efficacy > b.efficacy; });
-      const std::size_t room = std::min(max_cuts_per_round, total_limit - added);
       std::vector<std::size_t> chosen;
       for (std::size_t k = 0; k < cuts.size() && chosen.size() < room; ++k) {
         const Eigen::VectorXd dir = cuts[k].coef / cuts[k].coef.norm();
@@ -1076,40 +1140,62 @@ class branch_and_bound {
         notify_cut(c, round);
       }
       added += chosen.size();
-      cuts_in_lp_ = added;
       lp_.add_rows(rows, lo, hi);
+      cuts_in_lp_ = directions.size();
       const lp_outcome o = lp_.solve();
       if (o != lp_outcome::optimal) return {obj, o};
       const double new_obj = lp_.objective();
       if (!try_integral("root cuts")) try_near_integral();
       obj = std::max(obj, new_obj);
       history.push_back(obj);
-      if (added >= total_limit) break;
       if (stalled(history)) break;
+      if (round + 1 < opt_.cut_rounds) {
+        const lp_outcome r = drop_slack_cuts(directions);
+        if (r != lp_outcome::optimal) return {obj, r};
+      }
     }
-    // Remove cuts that are not binding at the final root LP (basic, non-zero slack).
+    const lp_outcome r = drop_slack_cuts(directions);
+    if (r != lp_outcome::optimal) return {obj, r};
+    return {std::max(obj, lp_.objective()), lp_outcome::optimal};
+  }
+
+  /// Removes the cuts that are not binding at the current LP point (basic, with a slack
+  /// above 1e-6 relative) and re-solves (the point stays optimal: a basic row with slack
+  /// carries no dual). `directions` (one per cut row, in row order) shrinks with them.
+  lp_outcome drop_slack_cuts(std::vector<Eigen::VectorXd>& directions) {
+    const int n = n_;
     std::vector<int> inactive;
+    std::vector<char> dropped(directions.size(), 0);
     const auto& x = lp_.values();
     for (int i = original_rows(); i < lp_.rows(); ++i) {
       const int slack = n + i;
       if (lp_.statuses()[static_cast<std::size_t>(slack)] == var_status::basic &&
-          x[slack] > lp_.lower()[slack] + 1e-6 * (1.0 + std::abs(lp_.lower()[slack])))
+          x[slack] > lp_.lower()[slack] + 1e-6 * (1.0 + std::abs(lp_.lower()[slack]))) {
         inactive.push_back(i);
+        const auto k = static_cast<std::size_t>(i - original_rows());
+        if (k < dropped.size()) dropped[k] = 1;
+      }
     }
-    if (!inactive.empty() && lp_.remove_rows(inactive)) {
-      const lp_outcome o = lp_.solve();
-      if (o != lp_outcome::optimal) return {obj, o};
-    }
+    if (inactive.empty() || !lp_.remove_rows(inactive)) return lp_outcome::optimal;
+    std::vector<Eigen::VectorXd> kept;
+    for (std::size_t k = 0; k < directions.size(); ++k)
+      if (!dropped[k]) kept.push_back(std::move(directions[k]));
+    directions = std::move(kept);
     cuts_in_lp_ = static_cast<std::size_t>(lp_.rows() - original_rows());
-    return {std::max(obj, lp_.objective()), lp_outcome::optimal};
+    return lp_.solve();
   }
 
   /// The stall rule of `add_root_cuts` over the bounds after each round (history[0]: before
-  /// any cut).
+  /// any cut): the last `cut_stall_rounds` rounds together raised the bound by less than
+  /// `cut_stall_fraction` of the gap to the incumbent; without an incumbent, of the whole
+  /// gain of the loop so far (a round that adds less than that fraction of what cuts have
+  /// already given is not worth its LP), and of 1e-6 max(1, |bound|) at least.
   [[nodiscard]] bool stalled(const std::vector<double>& history) const {
     const std::size_t k = std::max<std::size_t>(1, opt_.cut_stall_rounds);
     const double now = history.back();
-    const double reference = has_incumbent_ ? incumbent_ - now : std::max(1.0, std::abs(now));
+    const double floor_ref = 1e-6 * std::max(1.0, std::abs(now));
+    const double reference =
+        has_incumbent_ ? incumbent_ - now : std::max(now - history.front(), floor_ref);
     if (!(reference > tolerance(now))) return true;  // the gap is closed
     if (history.size() <= k) {
       // Fewer rounds than the window: a round that gained nothing at all still stops.
@@ -1256,6 +1342,7 @@ class branch_and_bound {
     r.status = st;
     r.message = message_;
     r.nodes = nodes_;
+    r.root_cuts = root_cuts_;
     r.iterations = lp_.iterations();
     if (has_incumbent_) {
       polish_incumbent();
@@ -1293,6 +1380,9 @@ class branch_and_bound {
   double cutoff_ = infinity;
   bool last_offer_infeasible_ = false;  ///< The last offered point failed the model's rows/bounds
   bool strict_integrality_ = false;     ///< See `try_integral`
+  bool inexact_integrality_ = false;    ///< See `try_integral`
+  bool cleaning_up_ = false;            ///< In `offer_incumbent`'s clean-up offer
+  std::size_t root_cuts_ = 0;           ///< Cuts in the root LP after the cut loop
   bool rejected_integral_ = false;      ///< See `try_integral`
   std::size_t unresolved_nodes_ = 0;    ///< See `close_if_integral`
   double unresolved_bound_ = infinity;

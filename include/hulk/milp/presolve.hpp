@@ -841,13 +841,18 @@ class presolver {
 /// `unbounded` or `numerical_error`, the original model is solved instead, and its result is
 /// returned as `solve` gives it. A model that presolve proves infeasible is `infeasible`
 /// with presolve's sentence in `message`.
-template <StopCondition Stop = never_stop>
+///
+/// `observer` receives the events of whichever model is searched: a `cut_event`'s
+/// coefficients are then over the reduced model's columns (`presolve_result::reduced`), not
+/// the original ones, and a `node_event`'s bound is the reduced model's (same objective).
+template <StopCondition Stop = never_stop, class Observer = null_observer>
 [[nodiscard]] solve_result solve_presolved(const model& mdl, const milp_options& options = {},
                                            const Stop& stop = {},
-                                           const presolve_options& presolve_opts = {}) {
+                                           const presolve_options& presolve_opts = {},
+                                           Observer&& observer = {}) {
   stopwatch watch;
   auto solve_original = [&] {
-    solve_result r = solve(mdl, options, stop);
+    solve_result r = solve(mdl, options, stop, observer);
     r.time_s = watch.elapsed();
     return r;
   };
@@ -893,7 +898,7 @@ template <StopCondition Stop = never_stop>
       out.has_incumbent = false;
     }
   } else {
-    solve_result inner = solve(red, options, stop);
+    solve_result inner = solve(red, options, stop, observer);
     if (inner.status == hulk::status::unbounded || inner.status == hulk::status::numerical_error)
       return solve_original();
     out.status = inner.status;
@@ -902,6 +907,7 @@ template <StopCondition Stop = never_stop>
     out.has_incumbent = inner.has_incumbent;
     out.iterations = inner.iterations;
     out.nodes = inner.nodes;
+    out.root_cuts = inner.root_cuts;
     out.objective = inner.objective;
     if (inner.has_incumbent && inner.x.size() == static_cast<Eigen::Index>(red.num_cols())) {
       out.x = postsolve(pre, inner.x);

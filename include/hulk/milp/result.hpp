@@ -116,6 +116,7 @@ struct [[nodiscard]] solve_result {
   Eigen::VectorXd reduced_costs;
   std::size_t iterations = 0;  ///< Simplex pivots, all nodes together.
   std::size_t nodes = 0;       ///< Branch-and-bound nodes solved (0 for a pure LP).
+  std::size_t root_cuts = 0;   ///< Cuts in the root LP when branching began (MILP).
   duration time_s = 0.0;       ///< Wall-clock time of the call.
 };
 

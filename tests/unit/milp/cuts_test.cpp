@@ -180,7 +180,9 @@ struct cut_counter {
   std::vector<std::string> separators;
   std::vector<std::vector<double>> coefficients;
   std::vector<double> lowers;
+  std::vector<std::size_t> rounds;
   void on_cut(const cut_event& e) {
+    rounds.push_back(e.round);
     separators.emplace_back(e.separator);
     coefficients.emplace_back(e.coefficients.begin(), e.coefficients.end());
     lowers.push_back(e.lower);
@@ -243,8 +245,9 @@ TEST(RootCuts, SeparatorsCanBeTurnedOffOneByOne) {
   }
 }
 
-TEST(RootCuts, TotalCutsStayWithinTheRowLimit) {
-  // 30 random-ish knapsack rows over 12 binaries; at most max(20, factor * rows) cuts.
+TEST(RootCuts, HeldCutsStayWithinTheRowLimit) {
+  // 30 random-ish knapsack rows over 12 binaries; at most max(20, factor * rows) cuts in the
+  // LP at once (non-binding ones leave after each round), at most 50 a round.
   model_builder b("many", objective_sense::maximize);
   std::vector<std::size_t> x;
   for (int j = 0; j < 12; ++j)
@@ -264,7 +267,13 @@ TEST(RootCuts, TotalCutsStayWithinTheRowLimit) {
     cut_counter seen;
     const auto r = solve(m, o, hulk::never_stop{}, seen);
     ASSERT_EQ(r.status, hulk::status::optimal);
-    EXPECT_LE(seen.lowers.size(), std::max<std::size_t>(20, static_cast<std::size_t>(factor * 30)));
+    const std::size_t limit = std::max<std::size_t>(20, static_cast<std::size_t>(factor * 30));
+    EXPECT_LE(r.root_cuts, limit);
+    for (std::size_t round = 0; round < o.cut_rounds; ++round)
+      EXPECT_LE(static_cast<std::size_t>(
+                    std::count(seen.rounds.begin(), seen.rounds.end(), round)),
+                limit);
+    EXPECT_LE(seen.lowers.size(), o.cut_rounds * 50);
     o.cuts = false;
     EXPECT_NEAR(solve(m, o).objective, r.objective, 1e-9);
   }

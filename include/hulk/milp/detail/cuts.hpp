@@ -74,7 +74,7 @@ struct cut_limits {
   /// by about the integrality tolerance, where branch and bound's `try_integral` rounds
   /// them and may close a node whose rounded point it rejects (ip_enumeration_test's mixed
   /// instances 47 and 56 then end wrong). Raise it only once that rounding is strict.
-  double safety = 1e-9;
+  double safety = 1e-6;
 };
 
 /// Cleans and measures a cut `coef' x >= rhs`: coefficients below `ctx.zero` times the
