@@ -68,12 +68,12 @@ struct cut_limits {
   double max_dynamism = 1e6;
   std::size_t max_nonzeros = std::numeric_limits<std::size_t>::max();
   /// The kept cut's right-hand side is lowered by this times max(1, |rhs|) (after scaling
-  /// to max|coef| = 1), against rounding. Cuts are often tight at integer points, and a
-  /// larger margin would keep those points off the LP's tolerances (bell5 closes in 1.2 s
-  /// with 1e-6, and is not closed in 60 s with 1e-9), but it leaves LP vertices off integers
-  /// by about the integrality tolerance, where branch and bound's `try_integral` rounds
-  /// them and may close a node whose rounded point it rejects (ip_enumeration_test's mixed
-  /// instances 47 and 56 then end wrong). Raise it only once that rounding is strict.
+  /// to max|coef| = 1), against rounding. Cuts are often tight at integer points; with
+  /// 1e-9 those points sat exactly on the LP's faces and bell5's tree grew past 900k nodes
+  /// (1e-6: 14k). The margin leaves LP vertices off integers by up to about the integrality
+  /// tolerance; branch and bound's `try_integral` and `offer_incumbent` recompute the
+  /// continuous columns of such points with a clean-up LP and branch the node when that
+  /// point is worse than its bound (ip_enumeration_test's mixed instances check this).
   double safety = 1e-6;
 };
 
