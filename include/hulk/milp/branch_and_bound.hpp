@@ -753,19 +753,24 @@ class branch_and_bound {
 
   /// The clean-up LP: with the integer columns fixed at `rounded` (model units), one LP over
   /// the model's own rows (no cuts) gives the best continuous columns; nothing if that LP is
-  /// not solved to optimality (the rounded integers admit no feasible point).
+  /// not solved to optimality (the rounded integers admit no feasible point). It runs on an
+  /// engine of its own, built once and warm-started from its last basis, so that a clean-up
+  /// costs a few dual simplex pivots rather than a solve from scratch.
   [[nodiscard]] std::optional<Eigen::VectorXd> complete_continuous(
-      const Eigen::VectorXd& rounded) const {
-    model fixed = mdl_;
-    for (int j : int_cols_) {
-      fixed.col_lower[j] = std::round(rounded[j]);
-      fixed.col_upper[j] = std::round(rounded[j]);
+      const Eigen::VectorXd& rounded) {
+    if (!cleanup_lp_) {
+      cleanup_lp_.emplace(s_.a, s_.cost, s_.lower, s_.upper, opt_.lp);
+      cleanup_lp_->set_interrupt([this] { return check_stop(); });
     }
-    fixed.integer.clear();
-    const solve_result lp = solve_lp(fixed, opt_.lp);
-    if (lp.status != hulk::status::optimal) return std::nullopt;
-    Eigen::VectorXd completed = lp.x;
-    for (int j : int_cols_) completed[j] = std::round(completed[j]);
+    dense_simplex& lp = *cleanup_lp_;
+    for (int j : int_cols_) {
+      const double v = std::round(rounded[j]);  // integer columns are never scaled
+      if (v < s_.lower[j] || v > s_.upper[j]) return std::nullopt;
+      lp.set_bounds(j, v, v);
+    }
+    if (lp.solve() != lp_outcome::optimal) return std::nullopt;
+    Eigen::VectorXd completed = s_.unscale_x(lp.values().head(n_));
+    for (int j : int_cols_) completed[j] = std::round(rounded[j]);
     return completed;
   }
 
@@ -1368,6 +1373,7 @@ class branch_and_bound {
   Observer& obs_;
   scaled_model s_;
   dense_simplex lp_;
+  std::optional<dense_simplex> cleanup_lp_;  ///< See `complete_continuous`
   pseudo_costs pc_;
   int n_ = 0;
   std::vector<int> int_cols_;
