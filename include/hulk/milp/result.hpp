@@ -20,7 +20,8 @@ struct lp_options {
   double dual_feasibility_tolerance = 1e-7;    ///< Reduced-cost sign violation accepted.
   double pivot_tolerance = 1e-7;   ///< Smallest |pivot| accepted in a ratio test.
   double zero_tolerance = 1e-11;   ///< Entries below this are treated as zero.
-  std::size_t refactor_interval = 64;     ///< Basis updates between refactorizations.
+  /// Basis updates between refactorizations; 0: max(64, rows / 2) (detail/dense_simplex.hpp).
+  std::size_t refactor_interval = 0;
   std::size_t max_iterations = 1000000;   ///< Per simplex call.
   /// Consecutive degenerate pivots after which pricing falls back to Bland's rule
   /// (smallest index), which cannot cycle.

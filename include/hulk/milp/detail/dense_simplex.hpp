@@ -11,7 +11,11 @@
 /// A nonbasic variable sits at a finite bound, or at zero when it is free. The basis
 /// inverse B^-1 is kept explicitly (row-major) and updated by the product-form rank-one
 /// update after each pivot; it is recomputed every `refactor_interval` updates from a dense
-/// LU of the structural kernel of B (the rows whose logicals are basic drop out). Dense
+/// LU of the structural kernel of B (the rows whose logicals are basic drop out). By
+/// default (`refactor_interval` 0) that is every max(64, m / 2) updates: a refactorization
+/// costs about k^3 flops for a kernel of k <= m rows and an update m^2, so the interval
+/// grows with m to keep refactorizations a fixed share of the work (degen2, m = 444:
+/// 0.75 s with 64, 0.40 s with 222). Dense
 /// kernels fit hulk's model sizes (up to a few hundred rows) and make the pivot row, the
 /// dual steepest-edge weights and Gomory cuts cheap to read off B^-1.
 ///
@@ -588,6 +592,13 @@ class basic_dense_simplex {
     return true;
   }
 
+  /// Updates between refactorizations (see the file comment).
+  [[nodiscard]] std::size_t refactor_interval() const {
+    return opt_.refactor_interval > 0
+               ? opt_.refactor_interval
+               : std::max<std::size_t>(64, static_cast<std::size_t>(m_) / 2);
+  }
+
   /// Rank-one update of B^-1 after `entering` replaces the variable at position r.
   void update_basis(int r, int entering, const vector& alpha) {
     const double pivot = alpha[r];
@@ -600,7 +611,7 @@ class basic_dense_simplex {
     binv_.row(r) = rowr;
     head_[r] = entering;
     status_[entering] = var_status::basic;
-    if (++updates_since_refactor_ >= opt_.refactor_interval) factor_dirty_ = true;
+    if (++updates_since_refactor_ >= refactor_interval()) factor_dirty_ = true;
   }
 
   /// How often the interrupt is asked. Small models (m (n + m) <= 2^17, hulk's usual sizes)
@@ -1168,7 +1179,7 @@ class basic_dense_simplex {
       remove_cost_perturbation();
       // Values and reduced costs are updated incrementally between refactorizations; verify
       // them from scratch when the solve did real work or perturbations were removed.
-      if ((was_perturbed || round > 0 || updates_since_refactor_ > opt_.refactor_interval / 2) &&
+      if ((was_perturbed || round > 0 || updates_since_refactor_ > refactor_interval() / 2) &&
           !refactor(true))
         return lp_outcome::interrupted;
       const bool recheck = verify_ && (round > 0 || iterations_in_call_ > 0);
