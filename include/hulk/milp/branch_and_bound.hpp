@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -94,6 +95,18 @@ struct node_order {
     if (a->bound != b->bound) return a->bound > b->bound;
     return a->depth < b->depth;
   }
+};
+
+/// The stop condition of a RINS sub-search (`branch_and_bound::rins`): a node limit, or
+/// the outer search's own stop (asked through a callback, so that every sub-search is one
+/// type whatever the outer `Stop` is).
+struct sub_search_stop {
+  std::size_t max_nodes = 0;
+  std::function<bool()> outer;
+  [[nodiscard]] bool should_stop(const search_progress& p) const {
+    return p.nodes >= max_nodes || (outer && outer());
+  }
+  [[nodiscard]] static constexpr hulk::status reason() noexcept { return hulk::status::node_limit; }
 };
 
 /// Pseudo-cost bookkeeping (per unit of fractionality).
@@ -218,6 +231,7 @@ class branch_and_bound {
     if (opt_.heuristics) {
       simple_rounding();
       dive_heuristic();
+      rins();
     }
     reduced_cost_tightening(root_obj, true);
 
@@ -272,6 +286,7 @@ class branch_and_bound {
           nodes_ % opt_.heuristic_frequency == 0) {
         simple_rounding();
         if (nodes_ % (opt_.heuristic_frequency * 5) == 0) dive_heuristic();
+        if (opt_.rins_frequency > 0 && nodes_ % opt_.rins_frequency == 0) rins();
         if (prunable(current->bound)) {
           current.reset();
           continue;
@@ -827,6 +842,50 @@ class branch_and_bound {
     Eigen::VectorXd xs = lp_.values().head(n_);
     for (int j : int_cols_) xs[j] = std::round(xs[j]);
     offer_incumbent(s_.unscale_x(xs), "rounding");
+  }
+
+  /// RINS, relaxation induced neighbourhood search (Danna, Rothberg & Le Pape, "Exploring
+  /// relaxation induced neighborhoods to improve MIP solutions", Math. Program. 102 (2005)):
+  /// the integer columns on which the incumbent and the current LP point agree are fixed,
+  /// and a sub-search (this branch and bound, without RINS, at most `rins_nodes` nodes)
+  /// looks for a better point in the rest, with the incumbent as cutoff. It runs only when
+  /// at least `rins_min_fixed` of the integer columns are fixed, and its nodes in all stay
+  /// within half the main search's plus `rins_nodes` (a sub-search never costs more than
+  /// it can give). A point it finds is offered like any other (checked on the model).
+  void rins() {
+    if (opt_.rins_frequency == 0 || !has_incumbent_ || int_cols_.empty() || stopped_) return;
+    if (rins_nodes_ > nodes_ / 2 + opt_.rins_nodes) return;
+    const Eigen::VectorXd lp_x = s_.unscale_x(lp_.values().head(n_));
+    model sub = mdl_;
+    std::size_t fixed = 0;
+    for (int j : int_cols_) {
+      const double v = incumbent_x_[j];
+      if (std::abs(lp_x[j] - v) <= opt_.integrality_tolerance) {
+        sub.col_lower[j] = v;
+        sub.col_upper[j] = v;
+        ++fixed;
+      } else {
+        sub.col_lower[j] = std::max(sub.col_lower[j], root_lb_[j]);
+        sub.col_upper[j] = std::min(sub.col_upper[j], root_ub_[j]);
+      }
+    }
+    if (fixed == int_cols_.size() ||
+        static_cast<double>(fixed) < opt_.rins_min_fixed * static_cast<double>(int_cols_.size()))
+      return;
+    // The same neighbourhood twice finds nothing new.
+    if (fixed == last_rins_fixed_ && incumbent_ == last_rins_incumbent_) return;
+    last_rins_fixed_ = fixed;
+    last_rins_incumbent_ = incumbent_;
+    milp_options o = opt_;
+    o.rins_frequency = 0;
+    o.cut_rounds = std::min<std::size_t>(o.cut_rounds, 2);
+    o.cutoff = to_model_objective(incumbent_ - tolerance(incumbent_));
+    sub_search_stop st{opt_.rins_nodes, [this] { return check_stop(); }};
+    null_observer quiet;
+    branch_and_bound<sub_search_stop, null_observer> search(sub, o, st, quiet);
+    const solve_result r = search.run();
+    rins_nodes_ += r.nodes;
+    if (r.has_incumbent && r.x.size() == n_) offer_incumbent(r.x, "rins");
   }
 
   /// Fractional diving: repeatedly fixes the least fractional integer column to its nearest
@@ -1389,6 +1448,9 @@ class branch_and_bound {
   bool inexact_integrality_ = false;    ///< See `try_integral`
   bool cleaning_up_ = false;            ///< In `offer_incumbent`'s clean-up offer
   std::size_t root_cuts_ = 0;           ///< Cuts in the root LP after the cut loop
+  std::size_t rins_nodes_ = 0;          ///< Nodes of all RINS sub-searches (`rins`)
+  std::size_t last_rins_fixed_ = 0;     ///< Columns fixed by the last RINS call
+  double last_rins_incumbent_ = infinity;
   bool rejected_integral_ = false;      ///< See `try_integral`
   std::size_t unresolved_nodes_ = 0;    ///< See `close_if_integral`
   double unresolved_bound_ = infinity;

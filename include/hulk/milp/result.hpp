@@ -73,6 +73,13 @@ struct milp_options {
   std::size_t strong_branching_iterations = 40;  ///< Dual simplex pivots per strong branch.
   bool heuristics = true;           ///< Rounding and diving for early incumbents.
   std::size_t heuristic_frequency = 20;  ///< Run the diving heuristic every this many nodes.
+  /// RINS (branch_and_bound.hpp, `rins`): a sub-search over the integer columns on which
+  /// the incumbent and the LP point disagree, at the root and every this many nodes (0:
+  /// never), of at most `rins_nodes` nodes, when at least `rins_min_fixed` of the integer
+  /// columns agree.
+  std::size_t rins_frequency = 100;
+  std::size_t rins_nodes = 500;
+  double rins_min_fixed = 0.3;
   bool cuts = true;                 ///< Gomory mixed-integer cuts at the root.
   std::size_t cut_rounds = 8;
   /// Activity-based bound propagation at every node, including the objective cutoff row.

@@ -82,7 +82,37 @@ std::vector<setting> settings() {
   o.heuristics = false;
   o.propagation = false;
   out.push_back({"no heuristics, no propagation", o});
+  o = {};
+  o.rins_frequency = 0;
+  out.push_back({"no RINS", o});
+  o = {};
+  o.rins_frequency = 5;
+  o.rins_nodes = 40;
+  o.rins_min_fixed = 0.1;
+  out.push_back({"RINS every 5 nodes", o});
   return out;
+}
+
+// RINS (branch_and_bound.hpp, `rins`) must find incumbents on these instances when run
+// often, else the "RINS every 5 nodes" setting above checks nothing of it.
+TEST(MilpProperty, RinsFindsIncumbents) {
+  struct sources {
+    std::size_t rins = 0;
+    void on_incumbent(const incumbent_event& e) { rins += std::string(e.source) == "rins"; }
+  };
+  std::mt19937 rng(20261214);
+  milp_options o;
+  o.rins_frequency = 5;
+  o.rins_nodes = 40;
+  o.rins_min_fixed = 0.1;
+  sources seen;
+  const int count = 40 / HULK_TEST_CASE_DIVISOR;
+  for (int k = 0; k < count; ++k) {
+    const model m = random_packing(rng);
+    const auto r = solve(m, o, hulk::never_stop{}, seen);
+    ASSERT_EQ(r.status, hulk::status::optimal) << "instance " << k;
+  }
+  EXPECT_GT(seen.rins, 0u);
 }
 
 TEST(MilpProperty, OptimumDoesNotDependOnSettings) {
