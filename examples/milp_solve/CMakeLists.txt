@@ -61,3 +61,11 @@ add_test(NAME example_milp_solve_marker_nonnegative
     -P ${_expect} $<TARGET_FILE:milp_solve> ${_data}/marker_integers.mps --marker-integers nonnegative)
 set_tests_properties(example_milp_solve_marker_binary example_milp_solve_marker_nonnegative
   PROPERTIES LABELS "example")
+
+# A search stopped by its time limit prints its proven bound and gap (vpm2 is not closed in
+# 0.3 s on any machine we know: about 20 s here).
+add_test(NAME example_milp_solve_bound_at_limit
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1
+    "-DEXPECT_STDOUT=^status: time_limit\nobjective: ([0-9.e+-]+|nan)\nnodes: [0-9]+\ntime_s: [0-9.e+-]+\nbound: [0-9.e+-]+\ngap: ([0-9.e+-]+|inf)\n$"
+    -P ${_expect} $<TARGET_FILE:milp_solve> ${PROJECT_SOURCE_DIR}/tests/data/milp_instances/vpm2.mps --time-limit 0.3)
+set_tests_properties(example_milp_solve_bound_at_limit PROPERTIES LABELS "example")

@@ -7,11 +7,14 @@
 // calls hulk::milp::solve directly). Integer columns between MARKER lines without BOUNDS
 // entries are binary, as CBC and GLPK read them (--marker-integers nonnegative: [0, +inf)).
 //
-// Prints exactly four lines:
+// Prints four lines:
 //   status: <optimal | infeasible | unbounded | time_limit | ...>
 //   objective: <12 significant digits, in the file's sense, offset included>
 //   nodes: <branch-and-bound nodes>
 //   time_s: <wall-clock seconds of the solve>
+// and, when a limit stopped the search of a model with integers, two more:
+//   bound: <the proven bound on the optimum, same sense>
+//   gap: <|objective - bound| / max(1, |objective|)>
 // Without a solution the objective line shows the value of the empty problem: inf for an
 // infeasible minimization (-inf when maximizing), -inf for an unbounded one (inf when
 // maximizing), and nan when a limit stopped the search before any incumbent.
@@ -162,5 +165,12 @@ int main(int argc, char** argv) {
             << "objective: " << std::setprecision(12) << shown_objective(m, r) << '\n'
             << "nodes: " << r.nodes << '\n'
             << "time_s: " << std::setprecision(6) << r.time_s << '\n';
+  // A search stopped by a limit still proves something about the optimum.
+  if (m.has_integers() && (r.status == hulk::status::time_limit ||
+                           r.status == hulk::status::node_limit ||
+                           r.status == hulk::status::iteration_limit)) {
+    std::cout << "bound: " << std::setprecision(12) << r.bound << '\n'
+              << "gap: " << std::setprecision(6) << r.gap << '\n';
+  }
   return r.status == hulk::status::optimal ? exit_solved : exit_not_solved;
 }

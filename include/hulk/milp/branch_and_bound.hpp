@@ -1423,6 +1423,8 @@ class branch_and_bound {
       r.gap = std::isfinite(r.bound)
                   ? std::abs(r.objective - r.bound) / std::max(1.0, std::abs(r.objective))
                   : infinity;
+    else if (st != hulk::status::infeasible)
+      r.gap = infinity;  // stopped before any incumbent: nothing bounds the gap
     return r;
   }
 

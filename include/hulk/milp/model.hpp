@@ -59,6 +59,26 @@ struct model {
   }
 };
 
+/// "column 'name'", or "column j" when column j has no name: how messages name a column.
+[[nodiscard]] inline std::string describe_column(const model& m, Eigen::Index j) {
+  std::string s = "column ";
+  if (static_cast<std::size_t>(j) < m.col_names.size() && !m.col_names[j].empty())
+    s.append("'").append(m.col_names[j]).append("'");
+  else
+    s.append(std::to_string(j));
+  return s;
+}
+
+/// "row 'name'", or "row i" when row i has no name: how messages name a row.
+[[nodiscard]] inline std::string describe_row(const model& m, Eigen::Index i) {
+  std::string s = "row ";
+  if (static_cast<std::size_t>(i) < m.row_names.size() && !m.row_names[i].empty())
+    s.append("'").append(m.row_names[i]).append("'");
+  else
+    s.append(std::to_string(i));
+  return s;
+}
+
 /// Checks the model's shape and numbers. Returns a sentence naming the first problem found
 /// (sizes that do not match, NaN entries, a lower bound above its upper bound, a lower bound
 /// of +inf), or nothing when the model is well formed. Solvers return `invalid_input` with
@@ -66,16 +86,8 @@ struct model {
 [[nodiscard]] inline std::optional<std::string> check_model(const model& m) {
   const auto n = m.objective.size();
   const auto rows = m.row_lower.size();
-  auto name_col = [&](Eigen::Index j) {
-    return (static_cast<std::size_t>(j) < m.col_names.size() && !m.col_names[j].empty())
-               ? "column '" + m.col_names[j] + "'"
-               : "column " + std::to_string(j);
-  };
-  auto name_row = [&](Eigen::Index i) {
-    return (static_cast<std::size_t>(i) < m.row_names.size() && !m.row_names[i].empty())
-               ? "row '" + m.row_names[i] + "'"
-               : "row " + std::to_string(i);
-  };
+  auto name_col = [&](Eigen::Index j) { return describe_column(m, j); };
+  auto name_row = [&](Eigen::Index i) { return describe_row(m, i); };
   if (m.col_lower.size() != n || m.col_upper.size() != n)
     return "column bounds have " + std::to_string(m.col_lower.size()) + " and " +
            std::to_string(m.col_upper.size()) + " entries for " + std::to_string(n) + " columns";

@@ -206,22 +206,8 @@ class presolver {
   [[nodiscard]] static double scale(double v) { return std::max(1.0, std::abs(v)); }
   [[nodiscard]] bool is_int(Eigen::Index j) const { return integer_[j] != 0; }
 
-  [[nodiscard]] std::string col_name(Eigen::Index j) const {
-    std::string s = "column ";
-    if (static_cast<std::size_t>(j) < m_.col_names.size() && !m_.col_names[j].empty())
-      s.append("'").append(m_.col_names[j]).append("'");
-    else
-      s += std::to_string(j);
-    return s;
-  }
-  [[nodiscard]] std::string row_name(Eigen::Index i) const {
-    std::string s = "row ";
-    if (static_cast<std::size_t>(i) < m_.row_names.size() && !m_.row_names[i].empty())
-      s.append("'").append(m_.row_names[i]).append("'");
-    else
-      s += std::to_string(i);
-    return s;
-  }
+  [[nodiscard]] std::string col_name(Eigen::Index j) const { return describe_column(m_, j); }
+  [[nodiscard]] std::string row_name(Eigen::Index i) const { return describe_row(m_, i); }
 
   void declare(presolve_status s, std::string why) {
     if (verdict_) return;
@@ -924,6 +910,8 @@ template <StopCondition Stop = never_stop, class Observer = null_observer>
     out.gap = std::isfinite(out.bound)
                   ? std::abs(out.objective - out.bound) / std::max(1.0, std::abs(out.objective))
                   : infinity;
+  } else if (out.status != hulk::status::infeasible) {
+    out.gap = infinity;  // stopped before any incumbent: nothing bounds the gap
   }
   out.time_s = watch.elapsed();
   return out;

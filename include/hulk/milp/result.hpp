@@ -114,7 +114,9 @@ struct [[nodiscard]] solve_result {
   std::string message;               ///< Why, for invalid_input and numerical_error.
   double objective = 0.0;            ///< Of `x`, when `has_solution(status)` or at a limit.
   double bound = 0.0;                ///< Proven bound on the optimum (MILP).
-  double gap = 0.0;                  ///< |objective - bound| / max(1, |objective|).
+  /// |objective - bound| / max(1, |objective|); infinity when a MILP search stopped before
+  /// any incumbent.
+  double gap = 0.0;
   bool has_incumbent = false;        ///< `x` holds a feasible point.
   Eigen::VectorXd x;                 ///< Column values.
   Eigen::VectorXd row_activity;      ///< A x.

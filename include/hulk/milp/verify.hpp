@@ -46,22 +46,8 @@ struct point_tolerances {
   if (x.size() != n)
     return std::string("the point has ") + std::to_string(x.size()) + " entries for " +
            std::to_string(n) + " columns";
-  auto col_name = [&](Eigen::Index j) {
-    std::string s = "column ";
-    if (static_cast<std::size_t>(j) < mdl.col_names.size() && !mdl.col_names[j].empty())
-      s.append("'").append(mdl.col_names[j]).append("'");
-    else
-      s.append(std::to_string(j));
-    return s;
-  };
-  auto row_name = [&](Eigen::Index i) {
-    std::string s = "row ";
-    if (static_cast<std::size_t>(i) < mdl.row_names.size() && !mdl.row_names[i].empty())
-      s.append("'").append(mdl.row_names[i]).append("'");
-    else
-      s.append(std::to_string(i));
-    return s;
-  };
+  auto col_name = [&](Eigen::Index j) { return describe_column(mdl, j); };
+  auto row_name = [&](Eigen::Index i) { return describe_row(mdl, i); };
   double worst = 0.0;  // violation divided by its allowance; > 1 fails
   std::string what;
   auto offer = [&](double amount, double allowance, std::string where) {
@@ -174,7 +160,7 @@ struct point_tolerances {
     const double x = result.x[j], l = mdl.col_lower[j], u = mdl.col_upper[j];
     const bool lo = at(x, l), up = at(x, u);
     const double allowance = tol * (1.0 + size);
-    const std::string where = "column " + std::to_string(j);
+    const std::string where = describe_column(mdl, j);
     if (lo && up) continue;
     if (lo) offer(-d, u - x, allowance, where);
     else if (up) offer(d, x - l, allowance, where);
@@ -193,7 +179,7 @@ struct point_tolerances {
     const double act = result.row_activity[i];
     const bool lo = at(act, mdl.row_lower[i]), up = at(act, mdl.row_upper[i]);
     const double allowance = tol * (1.0 + cost_size);
-    const std::string where = "row " + std::to_string(i);
+    const std::string where = describe_row(mdl, i);
     if (lo && up) continue;
     const double room_up = std::min(act_hi, mdl.row_upper[i]) - act;
     const double room_down = act - std::max(act_lo, mdl.row_lower[i]);
