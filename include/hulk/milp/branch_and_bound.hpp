@@ -1166,7 +1166,50 @@ class branch_and_bound {
         }
       }
     }
+    if (opt_.aggregated_mir_cuts) separate_aggregated_mir(ctx, lim, cuts);
     return cuts;
+  }
+
+  /// Aggregated c-MIR cuts (detail/cuts.hpp, `aggregated_mir`) from start rows that have a
+  /// fractional integer column or a continuous column strictly inside its bounds, at most
+  /// `start_limit` row sides a round, so that separation stays cheap next to the LP.
+  void separate_aggregated_mir(const cut_context& ctx, const cut_limits& lim,
+                               std::vector<cut_candidate>& cuts) const {
+    constexpr std::size_t start_limit = 500;
+    const int n = n_, m = original_rows();
+    std::vector<int> begin(static_cast<std::size_t>(m) + 1);
+    std::vector<double> lower(static_cast<std::size_t>(m)), upper(static_cast<std::size_t>(m));
+    for (int r = 0; r < m; ++r) {
+      begin[static_cast<std::size_t>(r)] = lp_.row_begin(r);
+      begin[static_cast<std::size_t>(r) + 1] = lp_.row_end(r);
+      lower[static_cast<std::size_t>(r)] = lp_.lower()[n + r];
+      upper[static_cast<std::size_t>(r)] = lp_.upper()[n + r];
+    }
+    const aggregation_rows rows =
+        make_aggregation_rows(lp_.row_columns().data(), lp_.row_values().data(),
+                              std::move(begin), std::move(lower), std::move(upper), ctx);
+    std::size_t starts = 0;
+    for (int r = 0; r < m && starts < start_limit; ++r) {
+      bool interesting = false;
+      const auto ru = static_cast<std::size_t>(r);
+      for (int q = rows.begin[ru]; q < rows.begin[ru + 1] && !interesting; ++q) {
+        const int j = rows.cols[q];
+        const double xj = ctx.x[j], lo = ctx.lower[j], hi = ctx.upper[j];
+        if (ctx.is_integer(j)) {
+          const double f = xj - std::floor(xj);
+          interesting = f > 0.005 && f < 0.995;
+        } else {
+          interesting = xj - lo > 1e-6 && hi - xj > 1e-6;
+        }
+      }
+      if (!interesting) continue;
+      for (int side = 0; side < 2 && starts < start_limit; ++side) {
+        if (!std::isfinite(side == 0 ? rows.upper[ru] : rows.lower[ru])) continue;
+        ++starts;
+        if (auto c = aggregated_mir(rows, r, side == 0, ctx, lim, opt_.mir_max_aggregations))
+          cuts.push_back(std::move(*c));
+      }
+    }
   }
 
   /// Reports a cut in the model's units: the engine's column j is x_j / col_j.

@@ -96,6 +96,12 @@ struct milp_options {
   double cut_max_parallelism = 0.999;  ///< Largest cosine between two cuts of a round.
   /// Cuts in the root LP at most this times the model's rows (and 20 at least).
   double cut_max_rows_factor = 1.0;
+  /// Aggregated complemented MIR cuts (detail/cuts.hpp, `aggregated_mir`; Marchand & Wolsey
+  /// 2001): rows combined to eliminate continuous columns, with variable-bound substitution.
+  bool aggregated_mir_cuts = true;
+  /// Rows added to a start row at most by `aggregated_mir_cuts` (0: single rows, with
+  /// variable-bound substitution only).
+  std::size_t mir_max_aggregations = 5;
 };
 
 /// Outcome of a solve. `status` first: `invalid_input` means the model did not pass
