@@ -150,6 +150,98 @@ TEST(ComplementedMir, NothingWithoutAFractionalIntegerColumn) {
   EXPECT_FALSE(complemented_mir(free.row(), free.context(), {}));
 }
 
+/// Rows in the CSR form of `make_aggregation_rows`, kept alive next to their index.
+struct row_set {
+  std::vector<int> cols;
+  std::vector<double> vals;
+  std::vector<int> begin{0};
+  std::vector<double> lower, upper;
+  void add(std::vector<int> c, std::vector<double> v, double lo, double hi) {
+    cols.insert(cols.end(), c.begin(), c.end());
+    vals.insert(vals.end(), v.begin(), v.end());
+    begin.push_back(static_cast<int>(cols.size()));
+    lower.push_back(lo);
+    upper.push_back(hi);
+  }
+  [[nodiscard]] aggregation_rows index(const cut_context& ctx) const {
+    return make_aggregation_rows(cols.data(), vals.data(), begin, lower, upper, ctx);
+  }
+  /// complemented_mir on both sides of every row.
+  [[nodiscard]] bool any_single_row_mir(const cut_context& ctx) const {
+    for (std::size_t r = 0; r + 1 < begin.size(); ++r) {
+      const int b = begin[r], count = begin[r + 1] - b;
+      std::vector<double> neg(vals.begin() + b, vals.begin() + b + count);
+      for (double& v : neg) v = -v;
+      if (std::isfinite(upper[r]) &&
+          complemented_mir(cut_row{cols.data() + b, vals.data() + b, count, upper[r]}, ctx, {}))
+        return true;
+      if (std::isfinite(lower[r]) &&
+          complemented_mir(cut_row{cols.data() + b, neg.data(), count, -lower[r]}, ctx, {}))
+        return true;
+    }
+    return false;
+  }
+};
+
+TEST(AggregatedMir, SubstitutesVariableUpperBounds) {
+  // Columns y1, y2 binary, x1, x2 in [0, 10]; rows x1 - 4 y1 <= 0, x2 - 4 y2 <= 0 (variable
+  // upper bounds x_j <= 4 y_j) and the demand x1 + x2 >= 5, at y = (1, 1/4), x = (4, 1).
+  // No single row has a MIR cut (the demand row has no integer column, the bound rows have
+  // f0 = 0). On the demand row, x_j = 4 y_j - x'_j (both at their variable bound) gives
+  // -4 y1 - 4 y2 + x'_1 + x'_2 <= -5; with y1 = 1 - y1' and delta = 4, y1' - y2 <= -1/4
+  // rounds to y1' - y2 <= -1, i.e. y1 + y2 >= 2 (5 > 4: both facilities must be open).
+  const Eigen::VectorXd lower = vec({0, 0, 0, 0}), upper = vec({1, 1, 10, 10});
+  const Eigen::VectorXd x = vec({1, 0.25, 4, 1});
+  const std::vector<bool> integer{true, true, false, false};
+  const cut_context ctx{lower, upper, x, integer, 4};
+  row_set rs;
+  rs.add({2, 0}, {1, -4}, -infinity, 0);
+  rs.add({3, 1}, {1, -4}, -infinity, 0);
+  rs.add({2, 3}, {1, 1}, 5, infinity);
+  EXPECT_FALSE(rs.any_single_row_mir(ctx));
+  const aggregation_rows rows = rs.index(ctx);
+  ASSERT_EQ(rows.vub[2].size(), 1u);
+  EXPECT_EQ(rows.vub[2][0].bin, 0);
+  EXPECT_DOUBLE_EQ(rows.vub[2][0].d, 4.0);
+  EXPECT_DOUBLE_EQ(rows.vub[2][0].e, 0.0);
+  EXPECT_TRUE(rows.vlb[2].empty());
+  const auto cut = aggregated_mir(rows, 2, false, ctx, {}, 0);  // no aggregation needed
+  ASSERT_TRUE(cut);
+  EXPECT_STREQ(cut->separator, "aggregated_mir");
+  expect_cut(*cut, vec({1, 1, 0, 0}), 2);
+  // The demand row's <= side is infinite: nothing to start from.
+  EXPECT_FALSE(aggregated_mir(rows, 2, true, ctx, {}, 5));
+}
+
+TEST(AggregatedMir, AggregatesACapacityRowIntoAFlowCover) {
+  // Columns y1, y2 binary, x1, x2, x3 in [0, 10]; rows x1 - 4 y1 <= 0 (a variable bound),
+  // x2 + x3 - 3 y2 <= 0 (a capacity of three columns: no variable bound) and the demand
+  // x1 + x2 + x3 >= 5, at y = (1, 1/3), x = (4, 1/2, 1/2). 4 + 3 y2 >= 5 needs y2 = 1: the
+  // flow cover of C = {1, 2} (capacity 7, excess 2) is y1 + y2 >= 2.
+  // Single rows give nothing; the demand row alone (-x1 - x2 - x3 <= -5, x1 = 4 y1 - x'_1,
+  // x2, x3 at 0) has no fractional integer column. Aggregation eliminates x2 (farthest from
+  // its bounds, 1/2; x3 ties and comes later) with the capacity row (slack 0) times 1:
+  // -x1 - 3 y2 + s_cap <= -5, so -4 y1 - 3 y2 + x'_1 <= -5; y1 = 1 - y1', delta = 3:
+  // 4/3 y1' - y2 <= -1/3, f0 = 2/3, F(4/3) = 1, F(-1) = -1: y1' - y2 <= -1, i.e.
+  // y1 + y2 >= 2.
+  const Eigen::VectorXd lower = vec({0, 0, 0, 0, 0}), upper = vec({1, 1, 10, 10, 10});
+  const Eigen::VectorXd x = vec({1, 1.0 / 3.0, 4, 0.5, 0.5});
+  const std::vector<bool> integer{true, true, false, false, false};
+  const cut_context ctx{lower, upper, x, integer, 5};
+  row_set rs;
+  rs.add({2, 0}, {1, -4}, -infinity, 0);
+  rs.add({3, 4, 1}, {1, 1, -3}, -infinity, 0);
+  rs.add({2, 3, 4}, {1, 1, 1}, 5, infinity);
+  EXPECT_FALSE(rs.any_single_row_mir(ctx));
+  const aggregation_rows rows = rs.index(ctx);
+  EXPECT_TRUE(rows.vub[3].empty());
+  EXPECT_FALSE(aggregated_mir(rows, 2, false, ctx, {}, 0));  // single row: nothing
+  const auto cut = aggregated_mir(rows, 2, false, ctx, {}, 1);
+  ASSERT_TRUE(cut);
+  EXPECT_STREQ(cut->separator, "aggregated_mir");
+  expect_cut(*cut, vec({1, 1, 0, 0, 0}), 2);
+}
+
 TEST(FinishCut, RejectsBadDynamismDensityAndWeakCuts) {
   example e{vec({0, 0, 0}), vec({1, 1, 1}), vec({0.5, 0.5, 0.5}), {true, true, true}, {}, {}, 0};
   const cut_context ctx = e.context();
