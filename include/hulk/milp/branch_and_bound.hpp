@@ -1206,7 +1206,8 @@ class branch_and_bound {
       for (int side = 0; side < 2 && starts < start_limit; ++side) {
         if (!std::isfinite(side == 0 ? rows.upper[ru] : rows.lower[ru])) continue;
         ++starts;
-        if (auto c = aggregated_mir(rows, r, side == 0, ctx, lim, opt_.mir_max_aggregations))
+        if (auto c = aggregated_mir(rows, r, side == 0, ctx, lim, opt_.mir_max_aggregations,
+                                    opt_.mir_cuts))
           cuts.push_back(std::move(*c));
       }
     }

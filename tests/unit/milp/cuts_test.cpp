@@ -320,16 +320,20 @@ TEST(RootCuts, ReportsValidCutsInModelUnits) {
 
 TEST(RootCuts, SeparatorsCanBeTurnedOffOneByOne) {
   const model m = knapsack_model();
-  for (int off = 0; off < 3; ++off) {
+  for (int off = 0; off < 4; ++off) {
     milp_options o;
     o.gomory_cuts = off != 0;
     o.cover_cuts = off != 1;
     o.mir_cuts = off != 2;
+    o.aggregated_mir_cuts = off != 3;
     cut_counter seen;
     const auto r = solve(m, o, hulk::never_stop{}, seen);
     ASSERT_EQ(r.status, hulk::status::optimal);
     EXPECT_DOUBLE_EQ(r.objective, 8.0);
-    const char* gone = off == 0 ? "gomory" : off == 1 ? "cover" : "mir";
+    const char* gone = off == 0   ? "gomory"
+                       : off == 1 ? "cover"
+                       : off == 2 ? "mir"
+                                  : "aggregated_mir";
     EXPECT_EQ(std::find(seen.separators.begin(), seen.separators.end(), gone),
               seen.separators.end());
   }

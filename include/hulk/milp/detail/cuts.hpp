@@ -556,11 +556,14 @@ inline std::optional<cut_candidate> complemented_mir(const cut_row& row, const c
 /// moves alpha_j d onto the integer y (Achterberg 2007, Sec. 8.2.1); a slack enters as a
 /// continuous x' = s_r >= 0. Without a violated cut, the continuous column farthest from its
 /// bounds is eliminated by adding the multiple -alpha_j / a_rj of an unused row r holding it
-/// (the row of least slack at the LP point), at most `max_aggregations` times.
+/// (the row of least slack at the LP point), at most `max_aggregations` times. With
+/// `skip_plain_start`, the start row alone is tried only if a variable bound was substituted
+/// (otherwise its cut is `complemented_mir`'s, which the caller already has).
 inline std::optional<cut_candidate> aggregated_mir(const aggregation_rows& rows, int start,
                                                    bool upper_side, const cut_context& ctx,
                                                    const cut_limits& lim,
-                                                   std::size_t max_aggregations) {
+                                                   std::size_t max_aggregations,
+                                                   bool skip_plain_start = false) {
   using variable_bound = aggregation_rows::variable_bound;
   const int n = ctx.n;
   Eigen::VectorXd alpha = Eigen::VectorXd::Zero(n);
@@ -623,7 +626,7 @@ inline std::optional<cut_candidate> aggregated_mir(const aggregation_rows& rows,
   Eigen::VectorXd int_coef(n);
   std::vector<mir_detail::integer_term> ints;
   std::vector<mir_detail::continuous_term> conts;
-  auto try_cut = [&]() -> std::optional<cut_candidate> {
+  auto try_cut = [&](bool need_variable_bound) -> std::optional<cut_candidate> {
     ints.clear();
     conts.clear();
     int_coef.setZero();
@@ -681,6 +684,7 @@ inline std::optional<cut_candidate> aggregated_mir(const aggregation_rows& rows,
         default:
           return std::nullopt;  // no finite bound: not yet eliminated
       }
+      if (c.kind >= 2) need_variable_bound = false;
       conts.push_back(t);
     }
     for (const slack& s : slacks) {
@@ -708,11 +712,11 @@ inline std::optional<cut_candidate> aggregated_mir(const aggregation_rows& rows,
       ints.push_back({j, a, lo, hi, at_upper});
       any_integer = true;
     }
-    if (!any_integer) return std::nullopt;
+    if (!any_integer || need_variable_bound) return std::nullopt;
     return mir_detail::cmir(ints, conts, b, &rows, ctx, lim, "aggregated_mir");
   };
   for (std::size_t step = 0;; ++step) {
-    if (auto cut = try_cut()) return cut;
+    if (auto cut = try_cut(step == 0 && skip_plain_start)) return cut;
     if (step >= max_aggregations) return std::nullopt;
     // The continuous columns of the row by decreasing distance from their closest bound.
     std::vector<std::pair<double, int>> candidates;
