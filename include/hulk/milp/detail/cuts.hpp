@@ -2,8 +2,9 @@
 /// @file
 /// Cut separators of branch and bound's root cut loop (branch_and_bound.hpp, `add_root_cuts`)
 /// and the filter every cut passes before the loop's selection. A separator reads one row
-/// `a'x <= b` of the (scaled) model, the column bounds and the LP point, and returns a cut
-/// `coef' x >= rhs` over the structural columns that the point violates, or nothing.
+/// `a'x <= b` of the (scaled) model (`aggregated_mir`: a start row and the rows it may add),
+/// the column bounds and the LP point, and returns a cut `coef' x >= rhs` over the structural
+/// columns that the point violates, or nothing.
 ///
 /// - `knapsack_cover`: lifted cover inequalities (Crowder, Johnson & Padberg 1983) for rows
 ///   over binaries, with binaries of negative coefficient complemented and other columns at
@@ -20,6 +21,13 @@
 ///   Wolsey, "Cutting planes in integer and mixed integer programming", Discrete Appl. Math.
 ///   123 (2002), Sec. 3.3, and Achterberg's thesis "Constraint Integer Programming" (TU
 ///   Berlin 2007), Sec. 8.2.
+/// - `aggregated_mir`: the aggregation heuristic of Marchand & Wolsey 2001, Sec. 4, with the
+///   variable-bound substitution of Achterberg 2007, Sec. 8.2.1: from a start row, continuous
+///   columns are substituted by their closest simple or variable bound (x_j <= d y_k + e from
+///   two-column rows, `make_aggregation_rows`) and the c-MIR heuristic is tried; without a
+///   violated cut the continuous column farthest from its bounds is eliminated with another
+///   row (row slacks enter as continuous columns >= 0), up to `mir_max_aggregations` times.
+///   `complemented_mir` and `aggregated_mir` share the c-MIR core `mir_detail::cmir`.
 /// - `finish_cut`: the numerical safeguards of Achterberg 2007, Sec. 8.9: tiny coefficients
 ///   relaxed by their bounds, cuts of too large a dynamism or density rejected, efficacy
 ///   (violation over the Euclidean norm) measured.
