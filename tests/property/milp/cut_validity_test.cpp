@@ -53,7 +53,7 @@ struct instance {
 enum class family { general, binary_knapsack, mixed, flow };
 
 /// A fixed-charge flow model: integer columns y (mostly binary, with positive fixed costs),
-/// continuous flows x_c in [0, U_c] with x_c - u_c y_b(c) <= 0, one balance row over the
+/// continuous flows x_c in [0, U_c] with x_c - u_c y_b(c) <= e_c, one balance row over the
 /// flows (an equality, or a demand row with an integer column), and sometimes a random row.
 instance random_flow_instance(draw& d) {
   model_builder b("flow", objective_sense::minimize);
@@ -70,9 +70,12 @@ instance random_flow_instance(draw& d) {
     xs.push_back(b.add_variable(
         {.lower = 0, .upper = double(d.between(3, 8)), .cost = d.between(-2, 3) * 0.5}));
   for (int c = 0; c < in.n_cont; ++c) {
+    // x_c <= u y + e: mostly e = 0 (fixed charge), sometimes a base capacity e = 1, and
+    // sometimes scaled (2 x_c - 2 u y <= 2 e) so that the bound's d and e are quotients.
     const auto y = ys[static_cast<std::size_t>(d.between(0, in.n_int - 1))];
-    b.add_row(-infinity, {{xs[static_cast<std::size_t>(c)], 1.0}, {y, -double(d.between(2, 6))}},
-              0.0);
+    const double u = d.between(2, 6), e = d.between(0, 2) == 0 ? 1.0 : 0.0;
+    const double scale = d.between(0, 2) == 0 ? 2.0 : 1.0;
+    b.add_row(-infinity, {{xs[static_cast<std::size_t>(c)], scale}, {y, -scale * u}}, scale * e);
   }
   std::vector<term> balance;
   for (int c = 0; c < in.n_cont; ++c)
