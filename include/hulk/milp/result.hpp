@@ -81,7 +81,9 @@ struct milp_options {
   std::size_t rins_nodes = 500;
   double rins_min_fixed = 0.3;
   bool cuts = true;                 ///< Gomory mixed-integer cuts at the root.
-  std::size_t cut_rounds = 8;
+  /// Root cut rounds at most (the stall rule of `add_root_cuts` usually ends the loop first;
+  /// pp08a, modglob and vpm2 need 15 to 25 rounds).
+  std::size_t cut_rounds = 30;
   /// Activity-based bound propagation at every node, including the objective cutoff row.
   bool propagation = true;
   std::size_t propagation_passes = 3;
@@ -102,8 +104,10 @@ struct milp_options {
   /// A cut may have nonzeros on at most this fraction of the columns (and 20 at least).
   double cut_max_density = 0.5;
   double cut_max_parallelism = 0.999;  ///< Largest cosine between two cuts of a round.
-  /// Cuts in the root LP at most this times the model's rows (and 20 at least).
-  double cut_max_rows_factor = 1.0;
+  /// Cuts held in the root LP at once at most this times the model's rows (and 20 at least);
+  /// cuts that stop binding leave after each round. With 1, pp08a's bound stalled at 6306
+  /// (optimum 7350) for want of room; with 5 it reaches 7220 and closes in about 3 s.
+  double cut_max_rows_factor = 5.0;
   /// Aggregated complemented MIR cuts (detail/cuts.hpp, `aggregated_mir`; Marchand & Wolsey
   /// 2001): rows combined to eliminate continuous columns, with variable-bound substitution.
   bool aggregated_mir_cuts = true;
