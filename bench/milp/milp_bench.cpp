@@ -15,10 +15,13 @@
 //                      `peak_rss_MiB` (the process's peak resident set so far, Linux).
 //   BM_Instance/<file>/<config>  one shared netlib/MIPLIB file (tests/data/milp_instances),
 //                      one solve per iteration, before and after issue 12 in the same build:
-//                      config 0 = `solve` with Gomory cuts only (no covers, no MIR) and no
-//                      presolve, which is what the solver did before; config 1 =
-//                      `solve_presolved` with every separator (the defaults, what milp_solve
-//                      runs). 20 s time limit. Counters: `optimal`, `nodes`; the label gives the objective.
+//                      config 0 = `solve` with the options of the solver before issue 12:
+//                      Gomory cuts only (no covers, MIR or aggregated MIR), 8 cut rounds, at
+//                      most 1x the rows in cuts, no RINS, refactorization every 64 updates,
+//                      no presolve (what options cannot turn off stays: the aged cut pool,
+//                      the stall rule, the cut safety margin and the clean-up LP); config 1
+//                      = `solve_presolved` with the defaults (what milp_solve runs). 20 s
+//                      time limit. Counters: `optimal`, `nodes`; the label gives the objective.
 //   BM_Backends_<family>  hulk vs cbc on one examples/milp_generate family (only when built
 //                      with hulk::cbc); described at its definition below.
 #include <benchmark/benchmark.h>
@@ -212,13 +215,18 @@ void BM_Instance(benchmark::State& state) {
   if (!after) {
     o.cover_cuts = false;
     o.mir_cuts = false;
+    o.aggregated_mir_cuts = false;
+    o.cut_rounds = 8;
+    o.cut_max_rows_factor = 1.0;
+    o.rins_frequency = 0;
+    o.lp.refactor_interval = 64;
   }
   solve_result r;
   for (auto _ : state) {
     const hulk::time_limit limit(20.0);
     r = after ? solve_presolved(m, o, limit) : solve(m, o, limit);
   }
-  state.SetLabel(name + (after ? " presolve+covers+MIR" : " Gomory only") + " obj " +
+  state.SetLabel(name + (after ? " defaults, presolved" : " issue-11 options") + " obj " +
                  std::to_string(r.objective));
   state.counters["optimal"] = r.status == hulk::status::optimal ? 1.0 : 0.0;
   state.counters["nodes"] = static_cast<double>(r.nodes);
