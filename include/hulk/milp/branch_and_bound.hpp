@@ -25,7 +25,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -97,18 +96,6 @@ struct node_order {
   }
 };
 
-/// The stop condition of a RINS sub-search (`branch_and_bound::rins`): a node limit, or
-/// the outer search's own stop (asked through a callback, so that every sub-search is one
-/// type whatever the outer `Stop` is).
-struct sub_search_stop {
-  std::size_t max_nodes = 0;
-  std::function<bool()> outer;
-  [[nodiscard]] bool should_stop(const search_progress& p) const {
-    return p.nodes >= max_nodes || (outer && outer());
-  }
-  [[nodiscard]] static constexpr hulk::status reason() noexcept { return hulk::status::node_limit; }
-};
-
 /// Pseudo-cost bookkeeping (per unit of fractionality).
 class pseudo_costs {
  public:
@@ -178,6 +165,13 @@ class branch_and_bound {
     objective_integral_ = detect_objective_integrality();
     if (opt.cutoff) cutoff_ = s_.sign * (*opt.cutoff - mdl.objective_offset);
     lp_.set_interrupt([this] { return check_stop(); });
+  }
+
+  /// Makes this search a sub-search (RINS): at most `max_nodes` nodes (then `node_limit`),
+  /// and no events reach the observer.
+  void limit_as_sub_search(std::size_t max_nodes) {
+    node_cap_ = max_nodes;
+    quiet_ = true;
   }
 
   solve_result run() {
@@ -397,6 +391,11 @@ class branch_and_bound {
   // ---- bookkeeping ---------------------------------------------------------------------
   bool check_stop() {
     if (stopped_) return true;
+    if (nodes_ >= node_cap_) {  // a RINS sub-search's own limit (`limit_as_sub_search`)
+      stopped_ = true;
+      stop_status_ = hulk::status::node_limit;
+      return true;
+    }
     if (stop_.should_stop(search_progress{nodes_, lp_.iterations()})) {
       stopped_ = true;
       stop_status_ = stop_.reason();
@@ -433,6 +432,7 @@ class branch_and_bound {
 
   void notify_node(const bb_node& node, std::size_t open_nodes) {
     if constexpr (requires(node_event e) { obs_.on_node(e); }) {
+      if (quiet_) return;
       node_event e{nodes_, node.depth, to_model_objective(node.bound),
                    has_incumbent_ ? to_model_objective(incumbent_) : std::nan(""), open_nodes};
       obs_.on_node(e);
@@ -831,6 +831,7 @@ class branch_and_bound {
     incumbent_x_ = x;
     has_incumbent_ = true;
     if constexpr (requires(incumbent_event e) { obs_.on_incumbent(e); }) {
+      if (quiet_) return true;
       incumbent_event e{to_model_objective(value), nodes_, source};
       obs_.on_incumbent(e);
     }
@@ -880,9 +881,10 @@ class branch_and_bound {
     o.rins_frequency = 0;
     o.cut_rounds = std::min<std::size_t>(o.cut_rounds, 2);
     o.cutoff = to_model_objective(incumbent_ - tolerance(incumbent_));
-    sub_search_stop st{opt_.rins_nodes, [this] { return check_stop(); }};
-    null_observer quiet;
-    branch_and_bound<sub_search_stop, null_observer> search(sub, o, st, quiet);
+    // The same type as this search (one instantiation per Stop and Observer, which keeps
+    // compile times down), with its own node limit and no events.
+    branch_and_bound search(sub, o, stop_, obs_);
+    search.limit_as_sub_search(opt_.rins_nodes);
     const solve_result r = search.run();
     rins_nodes_ += r.nodes;
     if (r.has_incumbent && r.x.size() == n_) offer_incumbent(r.x, "rins");
@@ -1366,6 +1368,7 @@ class branch_and_bound {
   /// Reports a cut in the model's units: the engine's column j is x_j / col_j.
   void notify_cut(const cut_candidate& c, std::size_t round) {
     if constexpr (requires(cut_event e) { obs_.on_cut(e); }) {
+      if (quiet_) return;
       std::vector<double> coef(static_cast<std::size_t>(n_));
       for (int j = 0; j < n_; ++j)
         coef[static_cast<std::size_t>(j)] = c.coef[j] / s_.factors.col[j];
@@ -1495,6 +1498,8 @@ class branch_and_bound {
   bool cleaning_up_ = false;            ///< In `offer_incumbent`'s clean-up offer
   std::size_t root_cuts_ = 0;           ///< Cuts in the root LP after the cut loop
   std::size_t rins_nodes_ = 0;          ///< Nodes of all RINS sub-searches (`rins`)
+  std::size_t node_cap_ = std::numeric_limits<std::size_t>::max();  ///< See `limit_as_sub_search`
+  bool quiet_ = false;                                              ///< See `limit_as_sub_search`
   std::size_t last_rins_fixed_ = 0;     ///< Columns fixed by the last RINS call
   double last_rins_incumbent_ = infinity;
   bool rejected_integral_ = false;      ///< See `try_integral`
