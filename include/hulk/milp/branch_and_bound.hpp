@@ -881,8 +881,8 @@ class branch_and_bound {
     o.rins_frequency = 0;
     o.cut_rounds = std::min<std::size_t>(o.cut_rounds, 2);
     o.cutoff = to_model_objective(incumbent_ - tolerance(incumbent_));
-    // The same type as this search (one instantiation per Stop and Observer, which keeps
-    // compile times down), with its own node limit and no events.
+    // The same type as this search (no second instantiation per Stop and Observer; CI's
+    // build time did not measurably change with it), with its own node limit and no events.
     branch_and_bound search(sub, o, stop_, obs_);
     search.limit_as_sub_search(opt_.rins_nodes);
     const solve_result r = search.run();
