@@ -14,8 +14,8 @@
 /// LU of the structural kernel of B (the rows whose logicals are basic drop out). By
 /// default (`refactor_interval` 0) that is every max(64, m / 2) updates: a refactorization
 /// costs about k^3 flops for a kernel of k <= m rows and an update m^2, so the interval
-/// grows with m to keep refactorizations a fixed share of the work (degen2, m = 444:
-/// 0.75 s with 64, 0.40 s with 222). Dense
+/// grows with m to keep refactorizations a fixed share of the work (degen2, m = 444, took
+/// about half the time with 222 as with 64). Dense
 /// kernels fit hulk's model sizes (up to a few hundred rows) and make the pivot row, the
 /// dual steepest-edge weights and Gomory cuts cheap to read off B^-1.
 ///
