@@ -1220,15 +1220,18 @@ class branch_and_bound {
         if (r != lp_outcome::optimal) return {obj, r};
       }
     }
-    const lp_outcome r = drop_slack_cuts(directions);
+    const lp_outcome r = drop_slack_cuts(directions, true);
     if (r != lp_outcome::optimal) return {obj, r};
     return {std::max(obj, lp_.objective()), lp_outcome::optimal};
   }
 
   /// Removes the cuts that are not binding at the current LP point (basic, with a slack
   /// above 1e-6 relative) and re-solves (the point stays optimal: a basic row with slack
-  /// carries no dual). `directions` (one per cut row, in row order) shrinks with them.
-  lp_outcome drop_slack_cuts(std::vector<Eigen::VectorXd>& directions) {
+  /// carries no dual). With `all_basic` (after the last round, before branching) the tight
+  /// cuts whose slack is basic go too when they are a twentieth of the rows or more: the
+  /// basis stays optimal, and every node LP is that much smaller (vpm2: 111 -> 82 cuts,
+  /// 17.5k -> 13.7k nodes). `directions` (one per cut row, in row order) shrinks with them.
+  lp_outcome drop_slack_cuts(std::vector<Eigen::VectorXd>& directions, bool all_basic = false) {
     const int n = n_;
     std::vector<int> inactive;
     std::vector<char> dropped(directions.size(), 0);
@@ -1236,10 +1239,33 @@ class branch_and_bound {
     for (int i = original_rows(); i < lp_.rows(); ++i) {
       const int slack = n + i;
       if (lp_.statuses()[static_cast<std::size_t>(slack)] == var_status::basic &&
-          x[slack] > lp_.lower()[slack] + 1e-6 * (1.0 + std::abs(lp_.lower()[slack]))) {
+          (all_basic ||
+           x[slack] > lp_.lower()[slack] + 1e-6 * (1.0 + std::abs(lp_.lower()[slack])))) {
         inactive.push_back(i);
         const auto k = static_cast<std::size_t>(i - original_rows());
         if (k < dropped.size()) dropped[k] = 1;
+      }
+    }
+    if (all_basic) {
+      // Tight basic cuts carry no dual either, but they may bind again below the root; they
+      // go only when they are many (a twentieth of the LP's rows or more: each row costs
+      // every pivot of every node LP). On bell5, dropping its 4 of 108 rows tripled the tree.
+      std::size_t tight = 0;
+      for (int i : inactive) {
+        const int slack = n + i;
+        if (!(x[slack] > lp_.lower()[slack] + 1e-6 * (1.0 + std::abs(lp_.lower()[slack]))))
+          ++tight;
+      }
+      if (20 * tight < static_cast<std::size_t>(lp_.rows())) {
+        std::vector<int> slack_only;
+        for (int i : inactive) {
+          const int slack = n + i;
+          if (x[slack] > lp_.lower()[slack] + 1e-6 * (1.0 + std::abs(lp_.lower()[slack])))
+            slack_only.push_back(i);
+          else
+            dropped[static_cast<std::size_t>(i - original_rows())] = 0;
+        }
+        inactive = std::move(slack_only);
       }
     }
     if (inactive.empty() || !lp_.remove_rows(inactive)) return lp_outcome::optimal;

@@ -4,6 +4,9 @@
 
 #include <hulk/milp/detail/dense_simplex.hpp>
 
+#include <cmath>
+#include <random>
+
 namespace {
 
 using namespace hulk::milp;
@@ -87,6 +90,53 @@ TEST(DenseSimplex, SaveAndRestoreState) {
   lp.restore_state(saved);
   EXPECT_NEAR(lp.objective(), before, 1e-12);
   EXPECT_EQ(lp.upper()[1], 3.0);
+}
+
+// The refactorization builds B^-1 from the structural kernel and the sparse rows of A
+// (`refactor`): B^-1 B must be the identity, B's columns being A's for structurals and -e_i
+// for the slack of row i, on seeded random sparse LPs whose optimal bases mix both kinds.
+TEST(DenseSimplex, RefactorizedInverseTimesBasisIsIdentity) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int mixed = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int m = 20 + trial % 15, n = 30 + trial % 11;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, n);
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < n; ++j)
+        if (u(rng) < 0.15) a(i, j) = std::round(u(rng) * 20.0 - 10.0);
+    Eigen::VectorXd c(n + m), lo(n + m), hi(n + m);
+    for (int j = 0; j < n; ++j) {
+      c[j] = -u(rng) * 10.0;
+      lo[j] = 0.0;
+      hi[j] = 1.0 + std::round(u(rng) * 5.0);
+    }
+    for (int i = 0; i < m; ++i) {
+      c[n + i] = 0.0;
+      lo[n + i] = -infinity;
+      hi[n + i] = std::round(u(rng) * 10.0);
+    }
+    dense_simplex lp(a, c, lo, hi, lp_options{});
+    ASSERT_EQ(lp.solve(), lp_outcome::optimal) << "trial " << trial;
+    lp.set_basis(lp.statuses());  // installs the optimal basis anew: a refactorization
+    ASSERT_EQ(lp.solve(), lp_outcome::optimal) << "trial " << trial;
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m, m);
+    int structurals = 0;
+    for (int p = 0; p < m; ++p) {
+      const int j = lp.basic_variables()[static_cast<std::size_t>(p)];
+      if (j < n) {
+        b.col(p) = a.col(j);
+        ++structurals;
+      } else {
+        b(j - n, p) = -1.0;
+      }
+    }
+    if (structurals > 0 && structurals < m) ++mixed;
+    const Eigen::MatrixXd product = lp.basis_inverse() * b;
+    EXPECT_LT((product - Eigen::MatrixXd::Identity(m, m)).cwiseAbs().maxCoeff(), 1e-9)
+        << "trial " << trial;
+  }
+  EXPECT_GE(mixed, 20);  // the slack rows of B^-1 were exercised
 }
 
 }  // namespace

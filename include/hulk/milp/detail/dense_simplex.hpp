@@ -530,16 +530,20 @@ class basic_dense_simplex {
           for (int r = 0; r < k; ++r) binv_(struct_pos[c], kernel_rows[r]) = kinv(c, r);
         // Rows for logical positions: row i of A restricted to the basic structurals, times
         // K^-1, in the kernel columns; -1 on the own row.
+        // The rows of A are sparse: each is a sum of a few rows of K^-1 (row-major copy),
+        // nnz * k flops rather than the dense product's slacks * k^2.
         if (!slack_pos.empty()) {
-          matrix crow(static_cast<Eigen::Index>(slack_pos.size()), k);
-          for (std::size_t s = 0; s < slack_pos.size(); ++s) {
-            const int i = head_[slack_pos[s]] - n_;
-            for (int c = 0; c < k; ++c) crow(static_cast<Eigen::Index>(s), c) = a_(i, head_[struct_pos[c]]);
+          const row_major kinv_rows = kinv;
+          Eigen::RowVectorXd acc(k);
+          for (int p : slack_pos) {
+            const int i = head_[p] - n_;
+            acc.setZero();
+            for (int c = 0; c < k; ++c) {
+              const double a = a_(i, head_[struct_pos[c]]);
+              if (a != 0.0) acc.noalias() += a * kinv_rows.row(c);
+            }
+            for (int r = 0; r < k; ++r) binv_(p, kernel_rows[r]) = acc[r];
           }
-          const matrix prod = crow * kinv;
-          for (std::size_t s = 0; s < slack_pos.size(); ++s)
-            for (int r = 0; r < k; ++r)
-              binv_(slack_pos[s], kernel_rows[r]) = prod(static_cast<Eigen::Index>(s), r);
         }
       }
       for (int p : slack_pos) binv_(p, head_[p] - n_) = -1.0;
