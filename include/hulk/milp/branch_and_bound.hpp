@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <queue>
 #include <span>
@@ -162,7 +163,7 @@ class branch_and_bound {
       if (mdl_.is_integer(static_cast<std::size_t>(j))) int_cols_.push_back(j);
     root_lb_ = s_.lower.head(n_);
     root_ub_ = s_.upper.head(n_);
-    objective_integral_ = detect_objective_integrality();
+    objective_step_ = detect_objective_step();
     if (opt.cutoff) cutoff_ = s_.sign * (*opt.cutoff - mdl.objective_offset);
     lp_.set_interrupt([this] { return check_stop(); });
   }
@@ -224,8 +225,11 @@ class branch_and_bound {
     }
     if (opt_.heuristics) {
       simple_rounding();
-      dive_heuristic();
+      dive_heuristic(dive_rule::coefficient);
+      if (!has_incumbent_) dive_heuristic(dive_rule::fractional);
       rins();
+      rins_interval_ = opt_.rins_frequency;
+      next_rins_ = opt_.rins_frequency;
     }
     reduced_cost_tightening(root_obj, true);
 
@@ -279,8 +283,19 @@ class branch_and_bound {
       if (opt_.heuristics && opt_.heuristic_frequency > 0 &&
           nodes_ % opt_.heuristic_frequency == 0) {
         simple_rounding();
-        if (nodes_ % (opt_.heuristic_frequency * 5) == 0) dive_heuristic();
-        if (opt_.rins_frequency > 0 && nodes_ % opt_.rins_frequency == 0) rins();
+        if (nodes_ % (opt_.heuristic_frequency * 5) == 0)
+          dive_heuristic(++dives_ % 2 == 0 ? dive_rule::fractional : dive_rule::coefficient);
+        if (opt_.rins_frequency > 0 && nodes_ >= next_rins_) {
+          // Success-driven frequency: a sub-search that improved the incumbent runs again
+          // after half the interval (not below `heuristic_frequency`); one that did not
+          // doubles it, up to `rins_frequency`.
+          const double before = incumbent_;
+          rins();
+          rins_interval_ = incumbent_ < before
+                               ? std::max(opt_.heuristic_frequency, rins_interval_ / 2)
+                               : std::min(opt_.rins_frequency, 2 * rins_interval_);
+          next_rins_ = nodes_ + rins_interval_;
+        }
         if (prunable(current->bound)) {
           current.reset();
           continue;
@@ -412,22 +427,92 @@ class branch_and_bound {
   [[nodiscard]] bool prunable(double bound) const {
     const double limit = std::min(incumbent_, cutoff_);
     if (!(limit < infinity)) return false;
-    // With an integral objective no point in the subtree is better than ceil(bound).
-    if (objective_integral_) bound = std::ceil(bound - 1e-6);
+    // With an objective on a lattice (`objective_step_`) no point in the subtree is better
+    // than the bound rounded up to it.
+    if (objective_step_ > 0.0)
+      bound = objective_step_ * std::ceil(bound / objective_step_ - 1e-6);
     return bound >= limit - tolerance(limit);
   }
 
-  /// Whether every integer-feasible point has an integral (internal) objective: integral
-  /// costs on integer columns and no cost on continuous ones.
-  [[nodiscard]] bool detect_objective_integrality() const {
-    if (int_cols_.empty()) return false;
-    for (int j = 0; j < n_; ++j) {
-      const double c = s_.cost[j];
-      if (c == 0.0) continue;
-      if (!mdl_.is_integer(static_cast<std::size_t>(j))) return false;
-      if (std::abs(c - std::round(c)) > 1e-9) return false;
+  /// The largest g > 0 with every value a multiple of g (to 1e-9 relative), for values with
+  /// at most six decimals: the integer gcd of the values times 10^p for the first p that
+  /// makes them all integral. 0 when there is none, or when every value is 0.
+  [[nodiscard]] static double lattice_gcd(const std::vector<double>& values) {
+    double scale = 1.0;
+    for (int p = 0; p <= 6; ++p, scale *= 10.0) {
+      std::int64_t g = 0;
+      bool integral = true;
+      for (double v : values) {
+        const double w = std::abs(v) * scale;
+        if (w == 0.0) continue;
+        if (w > 1e15 || std::abs(w - std::round(w)) > 1e-9 * std::max(1.0, w)) {
+          integral = false;
+          break;
+        }
+        g = std::gcd(g, static_cast<std::int64_t>(std::round(w)));
+      }
+      if (integral) return g == 0 ? 0.0 : static_cast<double>(g) / scale;
     }
-    return true;
+    return 0.0;
+  }
+
+  /// The objective's step: a g > 0 such that every integer-feasible point can be moved,
+  /// without a worse objective, to one whose (internal) objective is a multiple of g; 0 when
+  /// none is found. Integer columns give their costs. A continuous column with a cost is
+  /// pushed by it towards one side; if every row that stops it there (and its own bound)
+  /// holds it on a lattice, that is, has only integer columns besides it, with coefficients
+  /// and the right-hand side multiples of g_j times its own, then it can be moved to that
+  /// row's limit, a multiple of g_j, and gives cost times g_j (the min-max makespan T >=
+  /// t_ik b_ik with times in tenths: g = 0.1). The step is the lattice gcd of all of them.
+  /// It generalizes the usual integral-objective test (integer columns with integral costs
+  /// only): `prunable` closes nodes whose bound rounds up to the incumbent, and propagation
+  /// asks for a whole step of improvement.
+  [[nodiscard]] double detect_objective_step() const {
+    if (int_cols_.empty()) return 0.0;
+    std::vector<double> terms;
+    const auto rows = static_cast<Eigen::Index>(mdl_.num_rows());
+    for (int j = 0; j < n_; ++j) {
+      const double c = s_.sign * mdl_.objective[j];
+      if (c == 0.0) continue;
+      if (mdl_.is_integer(static_cast<std::size_t>(j))) {
+        terms.push_back(c);
+        continue;
+      }
+      // Pushed down (c > 0) the column is stopped by its lower bound and by rows where it
+      // has a positive coefficient and a finite lower side, or a negative one and a finite
+      // upper side; pushed up, the mirror.
+      const bool down = c > 0.0;
+      std::vector<double> lattice;
+      const double own = down ? mdl_.col_lower[j] : mdl_.col_upper[j];
+      if (std::isfinite(own)) lattice.push_back(own);
+      bool stopped = std::isfinite(own);
+      for (Eigen::Index i = 0; i < rows; ++i) {
+        const double a = mdl_.matrix(i, j);
+        if (a == 0.0) continue;
+        const double side = (a > 0.0) == down ? mdl_.row_lower[i] : mdl_.row_upper[i];
+        if (!std::isfinite(side)) continue;
+        stopped = true;
+        lattice.push_back(side / a);
+        for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(n_); ++k) {
+          const double b = mdl_.matrix(i, k);
+          if (k == j || b == 0.0) continue;
+          if (!mdl_.is_integer(static_cast<std::size_t>(k))) return 0.0;
+          lattice.push_back(b / a);
+        }
+      }
+      if (!stopped) return 0.0;
+      const double g = lattice_gcd(lattice);
+      if (g == 0.0) {
+        // Every limit is 0: moved there the column adds nothing.
+        bool all_zero = true;
+        for (double v : lattice) all_zero = all_zero && v == 0.0;
+        if (!all_zero) return 0.0;
+        continue;
+      }
+      terms.push_back(c * g);
+    }
+    const double step = lattice_gcd(terms);
+    return step >= 1e-6 ? step : 0.0;
   }
 
   void notify_node(const bb_node& node, std::size_t open_nodes) {
@@ -503,6 +588,19 @@ class branch_and_bound {
   /// Returns false when a row cannot be satisfied within the bounds.
   bool propagate(bb_node& node) {
     if (!opt_.propagation) return true;
+    std::vector<int> changed;
+    if (!propagate_engine(changed)) return false;
+    for (int j : changed) {
+      node.changes.push_back({j, lp_.lower()[j], lp_.upper()[j]});
+      applied_.push_back(j);
+    }
+    return true;
+  }
+
+  /// The propagation of `propagate` on the engine's current bounds: the tightened bounds of
+  /// integer columns are set in the engine and their columns appended to `changed`; false
+  /// if some row (or the cutoff row) cannot be met.
+  bool propagate_engine(std::vector<int>& changed) {
     const int rows = lp_.rows();
     Eigen::VectorXd lo = lp_.lower().head(n_), hi = lp_.upper().head(n_);
     const Eigen::VectorXd lo0 = lo, hi0 = hi;
@@ -510,7 +608,8 @@ class branch_and_bound {
     double obj_upper = infinity;
     if (limit < infinity) {
       obj_upper = limit - tolerance(limit);
-      if (objective_integral_) obj_upper = std::ceil(obj_upper - 1e-9) - 1.0 + 1e-6;
+      if (objective_step_ > 0.0)
+        obj_upper = objective_step_ * (std::ceil(obj_upper / objective_step_ - 1e-9) - 1.0 + 1e-6);
     }
     const double feas = 1e-6;
     // One row as (columns, values) over [begin, end): returns -1 infeasible, 1 changed, 0.
@@ -619,10 +718,8 @@ class branch_and_bound {
     }
     for (int j : int_cols_) {
       if (lo[j] == lo0[j] && hi[j] == hi0[j]) continue;
-      const double nlo = std::min(lo[j], hi[j]), nhi = hi[j];
-      lp_.set_bounds(j, nlo, nhi);
-      node.changes.push_back({j, nlo, nhi});
-      applied_.push_back(j);
+      lp_.set_bounds(j, std::min(lo[j], hi[j]), hi[j]);
+      changed.push_back(j);
     }
     return true;
   }
@@ -890,35 +987,104 @@ class branch_and_bound {
     if (r.has_incumbent && r.x.size() == n_) offer_incumbent(r.x, "rins");
   }
 
-  /// Fractional diving: repeatedly fixes the least fractional integer column to its nearest
-  /// value and re-solves, until integral, infeasible, or worse than the incumbent.
-  void dive_heuristic() {
-    if (int_cols_.empty()) return;
+  enum class dive_rule { fractional, coefficient };
+
+  /// Diving (Achterberg, "Constraint Integer Programming", 2007, Sec. 9.1): from the current
+  /// LP point, repeatedly bounds one fractional integer column to an integer, propagates
+  /// (`propagate_engine`) and re-solves, until the point is integral (offered), the LP is
+  /// worse than the incumbent, or a change fails twice. Fractional diving rounds the least
+  /// fractional column to its nearest integer; coefficient diving takes the column with the
+  /// fewest locks in one direction (rows that the rounding can violate) and rounds it that
+  /// way, the least fractional among equals. A change whose propagation or LP fails is
+  /// undone and the other direction tried, once per dive (single backtracking). The
+  /// engine's state is restored afterwards.
+  void dive_heuristic(dive_rule rule) {
+    if (int_cols_.empty() || stopped_) return;
     const auto saved = lp_.save_state();
     const std::size_t saved_limit = std::numeric_limits<std::size_t>::max();
     const std::size_t max_depth = int_cols_.size() + 10;
     lp_.set_iteration_limit(std::max<std::size_t>(200, 2 * static_cast<std::size_t>(lp_.rows())));
+    // Locks: rows that decreasing (down) or increasing (up) a column can violate.
+    std::vector<int> down_locks, up_locks;
+    if (rule == dive_rule::coefficient) {
+      down_locks.assign(static_cast<std::size_t>(n_), 0);
+      up_locks.assign(static_cast<std::size_t>(n_), 0);
+      const auto& rc = lp_.row_columns();
+      const auto& rv = lp_.row_values();
+      for (int r = 0; r < lp_.rows(); ++r) {
+        const bool has_lower = std::isfinite(lp_.lower()[n_ + r]);
+        const bool has_upper = std::isfinite(lp_.upper()[n_ + r]);
+        for (int q = lp_.row_begin(r); q < lp_.row_end(r); ++q) {
+          const auto j = static_cast<std::size_t>(rc[static_cast<std::size_t>(q)]);
+          const bool positive = rv[static_cast<std::size_t>(q)] > 0.0;
+          if (positive ? has_lower : has_upper) ++down_locks[j];
+          if (positive ? has_upper : has_lower) ++up_locks[j];
+        }
+      }
+    }
+    std::vector<int> changed;
+    bool backtracked = false;
     for (std::size_t depth = 0; depth < max_depth; ++depth) {
       const auto& x = lp_.values();
       int best = -1;
+      bool best_up = false;
       double best_f = 2.0;
+      int best_locks = std::numeric_limits<int>::max();
       for (int j : int_cols_) {
-        const double f = fractionality(x[j]);
+        const double v = x[j];
+        const double f = fractionality(v);
         if (f <= opt_.integrality_tolerance) continue;
-        if (f < best_f) {
-          best_f = f;
+        if (rule == dive_rule::fractional) {
+          if (f < best_f) {
+            best_f = f;
+            best = j;
+            best_up = std::round(v) > v;
+          }
+          continue;
+        }
+        const auto u = static_cast<std::size_t>(j);
+        const double up_frac = std::ceil(v) - v, down_frac = v - std::floor(v);
+        const bool up = up_locks[u] < down_locks[u] ||
+                        (up_locks[u] == down_locks[u] && up_frac < down_frac);
+        const int locks = up ? up_locks[u] : down_locks[u];
+        const double moved = up ? up_frac : down_frac;
+        if (locks < best_locks || (locks == best_locks && moved < best_f)) {
+          best_locks = locks;
+          best_f = moved;
           best = j;
+          best_up = up;
         }
       }
       if (best < 0) {
         try_integral("diving");
         break;
       }
-      const double v = std::round(x[best]);
-      lp_.set_bounds(best, v, v);
-      const lp_outcome o = solve_node_lp();
-      if (o != lp_outcome::optimal) break;
-      if (prunable(lp_.objective())) break;
+      const double v = x[best];
+      const Eigen::VectorXd lo_before = lp_.lower().head(n_), hi_before = lp_.upper().head(n_);
+      bool ok = false;
+      for (int attempt = 0; attempt < 2 && !ok; ++attempt) {
+        const bool up = attempt == 0 ? best_up : !best_up;
+        const double lo = up ? std::ceil(v) : lo_before[best];
+        const double hi = up ? hi_before[best] : std::floor(v);
+        if (lo > hi) continue;
+        lp_.set_bounds(best, lo, hi);
+        changed.clear();
+        bool feasible = !opt_.propagation || propagate_engine(changed);
+        lp_outcome o = lp_outcome::infeasible;
+        if (feasible) {
+          o = solve_node_lp();
+          feasible = o == lp_outcome::optimal && !prunable(lp_.objective());
+        }
+        ok = feasible;
+        if (ok || o == lp_outcome::interrupted || backtracked) break;
+        // Undo every bound this change and its propagation moved, then try the other way.
+        for (int j = 0; j < n_; ++j)
+          if (lp_.lower()[j] != lo_before[j] || lp_.upper()[j] != hi_before[j])
+            lp_.set_bounds(j, lo_before[j], hi_before[j]);
+        backtracked = attempt == 0;
+        if (attempt == 0) continue;
+      }
+      if (!ok) break;
     }
     lp_.set_iteration_limit(saved_limit);
     lp_.restore_state(saved);
@@ -1516,16 +1682,19 @@ class branch_and_bound {
   std::uint32_t stamp_ = 0;
   Eigen::VectorXd target_lo_, target_hi_;
   Eigen::VectorXd root_lb_, root_ub_;
-  bool objective_integral_ = false;
+  double objective_step_ = 0.0;  ///< See `detect_objective_step`; 0: none.
   double cutoff_ = infinity;
   bool last_offer_infeasible_ = false;  ///< The last offered point failed the model's rows/bounds
   bool strict_integrality_ = false;     ///< See `try_integral`
   bool inexact_integrality_ = false;    ///< See `try_integral`
   bool cleaning_up_ = false;            ///< In `offer_incumbent`'s clean-up offer
   std::size_t root_cuts_ = 0;           ///< Cuts in the root LP after the cut loop
+  std::size_t dives_ = 0;  ///< Tree dives so far (their rules take turns)
   std::size_t rins_nodes_ = 0;          ///< Nodes of all RINS sub-searches (`rins`)
   std::size_t node_cap_ = std::numeric_limits<std::size_t>::max();  ///< See `limit_as_sub_search`
   bool quiet_ = false;                                              ///< See `limit_as_sub_search`
+  std::size_t rins_interval_ = 0;  ///< Nodes between tree RINS calls (set in run)
+  std::size_t next_rins_ = 0;      ///< Node count of the next tree RINS call
   std::size_t last_rins_fixed_ = 0;     ///< Columns fixed by the last RINS call
   double last_rins_incumbent_ = infinity;
   bool rejected_integral_ = false;      ///< See `try_integral`

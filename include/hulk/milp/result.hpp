@@ -71,12 +71,17 @@ struct milp_options {
   std::size_t reliability_threshold = 4;  ///< Strong-branch a candidate until this many updates.
   std::size_t strong_branching_candidates = 8;
   std::size_t strong_branching_iterations = 40;  ///< Dual simplex pivots per strong branch.
-  bool heuristics = true;           ///< Rounding and diving for early incumbents.
-  std::size_t heuristic_frequency = 20;  ///< Run the diving heuristic every this many nodes.
+  /// Rounding, diving (coefficient and fractional, with propagation and one backtrack) and
+  /// RINS for early incumbents.
+  bool heuristics = true;
+  /// Rounding every this many nodes; a dive every five times that (the two dive rules take
+  /// turns); RINS is asked at these nodes too.
+  std::size_t heuristic_frequency = 20;
   /// RINS (branch_and_bound.hpp, `rins`): a sub-search over the integer columns on which
-  /// the incumbent and the LP point disagree, at the root and every this many nodes (0:
-  /// never), of at most `rins_nodes` nodes, when at least `rins_min_fixed` of the integer
-  /// columns agree.
+  /// the incumbent and the LP point disagree, at the root and then at most every this many
+  /// nodes (0: never; after a call that improved the incumbent, the interval halves, down to
+  /// `heuristic_frequency`, and doubles back after one that did not), of at most
+  /// `rins_nodes` nodes, when at least `rins_min_fixed` of the integer columns agree.
   std::size_t rins_frequency = 100;
   std::size_t rins_nodes = 500;
   double rins_min_fixed = 0.3;

@@ -110,9 +110,9 @@ TEST(Milp, NodeLimitReturnsIncumbentWithBoundAndGap) {
   milp_options o;
   o.cuts = false;
   o.branching = branching_rule::most_fractional;
+  o.heuristics = false;  // the root's dives and RINS close this knapsack within 3 nodes
   const auto r = solve(m, o, hulk::node_limit{3});
-  if (r.status == status::optimal) GTEST_SKIP() << "solved within 3 nodes";
-  EXPECT_EQ(r.status, status::node_limit);
+  ASSERT_EQ(r.status, status::node_limit);
   EXPECT_LE(r.nodes, 4u);
   if (r.has_incumbent) {
     EXPECT_LE(r.objective, full.objective + milp_tol);  // a maximisation: incumbent <= optimum

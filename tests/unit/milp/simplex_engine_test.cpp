@@ -139,4 +139,50 @@ TEST(DenseSimplex, RefactorizedInverseTimesBasisIsIdentity) {
   EXPECT_GE(mixed, 20);  // the slack rows of B^-1 were exercised
 }
 
+// `safe_dual_bound` is a lower bound for any multipliers: at an optimal basis it equals the
+// optimum; after bound changes that make the old basis primal infeasible (the multipliers
+// of a basis that is no longer optimal) it stays at or below the new optimum. Seeded random
+// boxed LPs, against the engine's own re-solve.
+TEST(DenseSimplex, SafeDualBoundNeverExceedsTheOptimum) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int below = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int m = 10 + trial % 9, n = 15 + trial % 7;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, n);
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < n; ++j)
+        if (u(rng) < 0.3) a(i, j) = std::round(u(rng) * 20.0 - 10.0);
+    Eigen::VectorXd c(n + m), lo(n + m), hi(n + m);
+    for (int j = 0; j < n; ++j) {
+      c[j] = u(rng) * 20.0 - 10.0;
+      lo[j] = 0.0;
+      hi[j] = 1.0 + std::round(u(rng) * 5.0);
+    }
+    for (int i = 0; i < m; ++i) {
+      c[n + i] = 0.0;
+      lo[n + i] = -infinity;
+      hi[n + i] = std::round(u(rng) * 10.0);
+    }
+    dense_simplex lp(a, c, lo, hi, lp_options{});
+    ASSERT_EQ(lp.solve(), lp_outcome::optimal) << "trial " << trial;
+    const double opt = lp.objective();
+    EXPECT_NEAR(lp.safe_dual_bound(), opt, 1e-7 * (1.0 + std::abs(opt))) << "trial " << trial;
+    // Tighten a few columns to a random point of their range: the basis stays, the optimum
+    // can only rise.
+    for (int k = 0; k < 3; ++k) {
+      const int j = static_cast<int>(u(rng) * n) % n;
+      const double v = std::round(u(rng) * hi[j]);
+      lp.set_bounds(j, v, v);
+    }
+    const double before = lp.safe_dual_bound();
+    const lp_outcome o = lp.solve();
+    if (o != lp_outcome::optimal) continue;  // infeasible: any bound holds
+    EXPECT_LE(before, lp.objective() + 1e-7 * (1.0 + std::abs(lp.objective())))
+        << "trial " << trial;
+    if (before < lp.objective() - 1e-6) ++below;
+  }
+  EXPECT_GE(below, 10);  // the changed bases were not optimal: the bound was strict
+}
+
 }  // namespace

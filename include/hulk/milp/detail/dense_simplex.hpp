@@ -687,6 +687,42 @@ class basic_dense_simplex {
     return true;
   }
 
+ public:
+  /// A lower bound on the objective over the box of the (unperturbed) bounds and the rows,
+  /// from multipliers y = B^-T c_B of the current inverse (Neumaier & Shcherbina, "Safe
+  /// bounds in linear and mixed-integer linear programming", Math. Program. 99 (2004)): for
+  /// every y and every point z with A x - s = 0, c'z = d'z with d = c - [A, -I]'y, so
+  /// c'z >= sum_j min(d_j l_j, d_j u_j). It holds however far the updated inverse has
+  /// drifted; a reduced cost that points at an infinite bound gives -infinity, unless it is
+  /// below 1e-9, where its column's current value stands in (a term of 1e-9 |x_j|, far below
+  /// the cutoff's own tolerance). O(m^2 + nnz), against a refactorization's O(k^3).
+  [[nodiscard]] double safe_dual_bound() const {
+    const vector& lo = perturbed_bounds_ ? saved_lb_ : lb_;
+    const vector& hi = perturbed_bounds_ ? saved_ub_ : ub_;
+    vector cb(m_);
+    for (int p = 0; p < m_; ++p) cb[p] = cost_[head_[p]];
+    const vector y = binv_.transpose() * cb;
+    vector d;
+    times_transpose(y, d);
+    d.head(n_) = cost_.head(n_) - d.head(n_);
+    d.tail(m_) = cost_.tail(m_) + y;
+    const double tiny = 1e-9;
+    double bound = 0.0;
+    for (int j = 0; j < total_; ++j) {
+      const double dj = d[j];
+      if (dj == 0.0) continue;
+      const double b = dj > 0.0 ? lo[j] : hi[j];
+      if (std::isfinite(b))
+        bound += dj * b;
+      else if (std::abs(dj) < tiny)
+        bound += dj * x_[j];
+      else
+        return -infinity;
+    }
+    return bound;
+  }
+
+ private:
   // ---- perturbation --------------------------------------------------------------------
   void perturb_bounds() {
     if (perturbed_bounds_ || opt_.perturbation <= 0.0) return;
@@ -1002,9 +1038,11 @@ class basic_dense_simplex {
       }
       if (cutoff_ < infinity && !perturbed_costs_ && objective() > cutoff_) {
         // A cutoff prunes a branch-and-bound node, so the objective must be a true lower
-        // bound: that of a dual-feasible basis, with values and duals from a fresh
-        // factorization (the incrementally updated ones drift, and a drifted objective
-        // pruned a node holding the optimum).
+        // bound. The bound of `safe_dual_bound` is one for any multipliers; when it does not
+        // reach the cutoff, the objective of a dual-feasible basis with values and duals from
+        // a fresh factorization decides (the incrementally updated ones drift, and a drifted
+        // objective pruned a node holding the optimum).
+        if (safe_dual_bound() > cutoff_) return lp_outcome::cutoff;
         if (!refactor(true)) return lp_outcome::interrupted;
         compute_basic_values();
         compute_duals();
@@ -1183,9 +1221,14 @@ class basic_dense_simplex {
       remove_cost_perturbation();
       // Values and reduced costs are updated incrementally between refactorizations; verify
       // them from scratch when the solve did real work or perturbations were removed.
-      if ((was_perturbed || round > 0 || updates_since_refactor_ > refactor_interval() / 2) &&
-          !refactor(true))
-        return lp_outcome::interrupted;
+      // Long after the last factorization, the values and duals are recomputed from the
+      // updated inverse and a refactorization follows only when they do not solve their
+      // systems (`inverse_residuals_small`).
+      const bool must_refactor = was_perturbed || round > 0;
+      if (must_refactor || updates_since_refactor_ > refactor_interval() / 2) {
+        if ((must_refactor || !inverse_residuals_small()) && !refactor(true))
+          return lp_outcome::interrupted;
+      }
       const bool recheck = verify_ && (round > 0 || iterations_in_call_ > 0);
       if (was_perturbed || recheck || primal_dirty_) compute_basic_values();
       if (was_perturbed || recheck || duals_dirty_) compute_duals();
@@ -1199,6 +1242,54 @@ class basic_dense_simplex {
       else out = run_primal();
     }
     return lp_outcome::numerical_error;
+  }
+
+  /// Recomputes values and reduced costs from the current (updated) inverse and tells
+  /// whether they solve their systems: every row's |(A x)_i - s_i| and every basic column's
+  /// |c_j - a_j'y| (y = B^-T c_B) within 1e-9 of 1 + the magnitude of their terms. Each
+  /// check is a pass over the nonzeros, and the two products with B^-1 cost m^2 each.
+  [[nodiscard]] bool inverse_residuals_small() {
+    compute_basic_values();
+    compute_duals();
+    const double tol = 1e-9;
+    vector act = vector::Zero(m_), mag = vector::Zero(m_);
+    for (int j = 0; j < n_; ++j) {
+      const double xj = x_[j];
+      if (xj == 0.0) continue;
+      if (sparse_) {
+        for (int q = col_start_[j]; q < col_start_[j + 1]; ++q) {
+          act[col_row_[q]] += col_val_[q] * xj;
+          mag[col_row_[q]] += std::abs(col_val_[q] * xj);
+        }
+      } else {
+        act.noalias() += xj * a_.col(j);
+        mag.noalias() += std::abs(xj) * a_.col(j).cwiseAbs();
+      }
+    }
+    for (int i = 0; i < m_; ++i)
+      if (std::abs(act[i] - x_[n_ + i]) > tol * (1.0 + mag[i] + std::abs(x_[n_ + i])))
+        return false;
+    vector cb(m_);
+    for (int p = 0; p < m_; ++p) cb[p] = cost_[head_[p]];
+    const vector y = binv_.transpose() * cb;
+    for (int p = 0; p < m_; ++p) {
+      const int j = head_[p];
+      double r = cost_[j], size = std::abs(cost_[j]);
+      if (j >= n_) {
+        r += y[j - n_];
+        size += std::abs(y[j - n_]);
+      } else if (sparse_) {
+        for (int q = col_start_[j]; q < col_start_[j + 1]; ++q) {
+          r -= col_val_[q] * y[col_row_[q]];
+          size += std::abs(col_val_[q] * y[col_row_[q]]);
+        }
+      } else {
+        r -= a_.col(j).dot(y);
+        size += a_.col(j).cwiseAbs().dot(y.cwiseAbs());
+      }
+      if (std::abs(r) > tol * (1.0 + size)) return false;
+    }
+    return true;
   }
 
   [[nodiscard]] bool dual_is_feasible() const {
