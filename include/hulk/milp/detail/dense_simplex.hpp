@@ -607,10 +607,23 @@ class basic_dense_simplex {
   void update_basis(int r, int entering, const vector& alpha) {
     const double pivot = alpha[r];
     const Eigen::RowVectorXd rowr = binv_.row(r) / pivot;
-    // Only rows with a nonzero entry of alpha change; the entering column is often sparse.
+    // Only rows with a nonzero entry of alpha change, and in them only the columns where
+    // row r has a nonzero: a row of B^-1 has at most k + 1 of them (`refactor`'s block
+    // form, k the basic structurals), often far fewer than m. Skipping the zeros of row r
+    // changes no value (x - a * 0 is x).
+    update_nonzeros_.clear();
+    for (int c = 0; c < m_; ++c)
+      if (rowr[c] != 0.0) update_nonzeros_.push_back(c);
+    const bool sparse_row = 3 * update_nonzeros_.size() < static_cast<std::size_t>(m_);
     for (int i = 0; i < m_; ++i) {
       if (i == r || alpha[i] == 0.0) continue;
-      binv_.row(i).noalias() -= alpha[i] * rowr;
+      if (sparse_row) {
+        double* row_i = binv_.row(i).data();
+        const double a = alpha[i];
+        for (int c : update_nonzeros_) row_i[c] -= a * rowr[c];
+      } else {
+        binv_.row(i).noalias() -= alpha[i] * rowr;
+      }
     }
     binv_.row(r) = rowr;
     head_[r] = entering;
@@ -1317,6 +1330,7 @@ class basic_dense_simplex {
   basis_statuses status_;
   std::vector<int> head_;
   row_major binv_;
+  std::vector<int> update_nonzeros_;  ///< Scratch of `update_basis`: nonzeros of the pivot row.
   std::size_t updates_since_refactor_ = 0;
   std::size_t iterations_ = 0;
   std::size_t iterations_in_call_ = 0;
