@@ -92,31 +92,44 @@ TEST(DenseSimplex, SaveAndRestoreState) {
   EXPECT_EQ(lp.upper()[1], 3.0);
 }
 
+// A seeded boxed LP with rows a x - s = 0: integer entries in [-10, 10] at the given
+// density, costs uniform in [cost_lo, cost_hi], columns in [0, 1..6], rows <= 0..10.
+struct random_lp {
+  Eigen::MatrixXd a;
+  Eigen::VectorXd c, lo, hi;
+};
+random_lp make_random_lp(std::mt19937_64& rng, int m, int n, double density, double cost_lo,
+                         double cost_hi) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  random_lp r{Eigen::MatrixXd::Zero(m, n), Eigen::VectorXd(n + m), Eigen::VectorXd(n + m),
+              Eigen::VectorXd(n + m)};
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j)
+      if (u(rng) < density) r.a(i, j) = std::round(u(rng) * 20.0 - 10.0);
+  for (int j = 0; j < n; ++j) {
+    r.c[j] = cost_lo + u(rng) * (cost_hi - cost_lo);
+    r.lo[j] = 0.0;
+    r.hi[j] = 1.0 + std::round(u(rng) * 5.0);
+  }
+  for (int i = 0; i < m; ++i) {
+    r.c[n + i] = 0.0;
+    r.lo[n + i] = -infinity;
+    r.hi[n + i] = std::round(u(rng) * 10.0);
+  }
+  return r;
+}
+
 // The refactorization builds B^-1 from the structural kernel and the sparse rows of A
 // (`refactor`): B^-1 B must be the identity, B's columns being A's for structurals and -e_i
 // for the slack of row i, on seeded random sparse LPs whose optimal bases mix both kinds.
 TEST(DenseSimplex, RefactorizedInverseTimesBasisIsIdentity) {
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   int mixed = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const int m = 20 + trial % 15, n = 30 + trial % 11;
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, n);
-    for (int i = 0; i < m; ++i)
-      for (int j = 0; j < n; ++j)
-        if (u(rng) < 0.15) a(i, j) = std::round(u(rng) * 20.0 - 10.0);
-    Eigen::VectorXd c(n + m), lo(n + m), hi(n + m);
-    for (int j = 0; j < n; ++j) {
-      c[j] = -u(rng) * 10.0;
-      lo[j] = 0.0;
-      hi[j] = 1.0 + std::round(u(rng) * 5.0);
-    }
-    for (int i = 0; i < m; ++i) {
-      c[n + i] = 0.0;
-      lo[n + i] = -infinity;
-      hi[n + i] = std::round(u(rng) * 10.0);
-    }
-    dense_simplex lp(a, c, lo, hi, lp_options{});
+    const random_lp r = make_random_lp(rng, m, n, 0.15, -10.0, 0.0);
+    const Eigen::MatrixXd& a = r.a;
+    dense_simplex lp(r.a, r.c, r.lo, r.hi, lp_options{});
     ASSERT_EQ(lp.solve(), lp_outcome::optimal) << "trial " << trial;
     lp.set_basis(lp.statuses());  // installs the optimal basis anew: a refactorization
     ASSERT_EQ(lp.solve(), lp_outcome::optimal) << "trial " << trial;
@@ -149,22 +162,9 @@ TEST(DenseSimplex, SafeDualBoundNeverExceedsTheOptimum) {
   int below = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const int m = 10 + trial % 9, n = 15 + trial % 7;
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, n);
-    for (int i = 0; i < m; ++i)
-      for (int j = 0; j < n; ++j)
-        if (u(rng) < 0.3) a(i, j) = std::round(u(rng) * 20.0 - 10.0);
-    Eigen::VectorXd c(n + m), lo(n + m), hi(n + m);
-    for (int j = 0; j < n; ++j) {
-      c[j] = u(rng) * 20.0 - 10.0;
-      lo[j] = 0.0;
-      hi[j] = 1.0 + std::round(u(rng) * 5.0);
-    }
-    for (int i = 0; i < m; ++i) {
-      c[n + i] = 0.0;
-      lo[n + i] = -infinity;
-      hi[n + i] = std::round(u(rng) * 10.0);
-    }
-    dense_simplex lp(a, c, lo, hi, lp_options{});
+    const random_lp r = make_random_lp(rng, m, n, 0.3, -10.0, 10.0);
+    const Eigen::VectorXd& hi = r.hi;
+    dense_simplex lp(r.a, r.c, r.lo, r.hi, lp_options{});
     ASSERT_EQ(lp.solve(), lp_outcome::optimal) << "trial " << trial;
     const double opt = lp.objective();
     EXPECT_NEAR(lp.safe_dual_bound(), opt, 1e-7 * (1.0 + std::abs(opt))) << "trial " << trial;
