@@ -707,8 +707,11 @@ class basic_dense_simplex {
   /// every y and every point z with A x - s = 0, c'z = d'z with d = c - [A, -I]'y, so
   /// c'z >= sum_j min(d_j l_j, d_j u_j). It holds however far the updated inverse has
   /// drifted; a reduced cost that points at an infinite bound gives -infinity, unless it is
-  /// below 1e-9, where its column's current value stands in (a term of 1e-9 |x_j|, far below
-  /// the cutoff's own tolerance). O(m^2 + nnz), against a refactorization's O(k^3).
+  /// below 1e-9, where its column's current value stands in. Those are the basic columns
+  /// (whose d_j is rounding noise of about 1e-15 relative) and free nonbasic ones (at 0);
+  /// each such term can move the bound by at most 1e-9 |x_j|, which is not rigorous but is
+  /// of the order of the cutoff's own tolerance (1e-9 relative) only for very large x_j.
+  /// O(m^2 + nnz), against a refactorization's O(k^3).
   [[nodiscard]] double safe_dual_bound() const {
     const vector& lo = perturbed_bounds_ ? saved_lb_ : lb_;
     const vector& hi = perturbed_bounds_ ? saved_ub_ : ub_;
