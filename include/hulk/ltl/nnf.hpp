@@ -89,6 +89,8 @@ class nnf_rewriter {
     if (is_const(b, false)) return a;
     return out_.binary(op::or_, a, b, col);
   }
+  // Every F and G goes through here, also those the binary folds make (`true U F a` is
+  // `F a`, not `F F a`: a second pass would fold that, and NNF must be idempotent).
   node_index mk_unary(op kind, node_index a, std::uint32_t col) {
     if (is_const(a)) return a;  // X, F and G of a constant are that constant
     // F F a == F a and G G a == G a (idempotence); X does not fold.
@@ -98,25 +100,25 @@ class nnf_rewriter {
   node_index mk_until(node_index a, node_index b, std::uint32_t col) {
     if (is_const(b)) return b;
     if (is_const(a, false)) return b;
-    if (is_const(a, true)) return out_.unary(op::eventually, b, col);
+    if (is_const(a, true)) return mk_unary(op::eventually, b, col);
     return out_.binary(op::until, a, b, col);
   }
   node_index mk_strong_release(node_index a, node_index b, std::uint32_t col) {
     if (is_const(a, false) || is_const(b, false)) return out_.constant(false, col);
-    if (is_const(b, true)) return out_.unary(op::eventually, a, col);
+    if (is_const(b, true)) return mk_unary(op::eventually, a, col);
     if (is_const(a, true)) return b;
     return out_.binary(op::strong_release, a, b, col);
   }
   node_index mk_release(node_index a, node_index b, std::uint32_t col) {
     if (is_const(b)) return b;
     if (is_const(a, true)) return b;
-    if (is_const(a, false)) return out_.unary(op::always, b, col);
+    if (is_const(a, false)) return mk_unary(op::always, b, col);
     return out_.binary(op::release, a, b, col);
   }
   node_index mk_weak_until(node_index a, node_index b, std::uint32_t col) {
     if (is_const(b, true) || is_const(a, true)) return out_.constant(true, col);
     if (is_const(a, false)) return b;
-    if (is_const(b, false)) return out_.unary(op::always, a, col);
+    if (is_const(b, false)) return mk_unary(op::always, a, col);
     return out_.binary(op::weak_until, a, b, col);
   }
 

@@ -56,6 +56,21 @@ TEST(Nnf, FoldsConstantOperands) {
   EXPECT_EQ(nnf("a M false"), parse("false"));
 }
 
+// fuzz_ltl finding: `true U F a` folded to `F F a`, which a second NNF folds to `F a`.
+// The binary folds that make an F or G fold repeated ones too, so NNF is idempotent.
+TEST(Nnf, FoldsRepeatedEventuallyMadeByBinaryFolds) {
+  EXPECT_EQ(nnf("true U F a"), parse("F a"));
+  EXPECT_EQ(nnf("F b M true"), parse("F b"));
+  EXPECT_EQ(nnf("false R G a"), parse("G a"));
+  EXPECT_EQ(nnf("G a W false"), parse("G a"));
+  EXPECT_EQ(nnf("F true U F (a & F b)"), parse("F (a & F b)"));
+  for (const char* text : {"true U F a", "F b M true", "false R G a", "G a W false",
+                           "F a & F true U F (a & F b & (d U F (a & F c))) & (!c U a)"}) {
+    const auto once = nnf(text);
+    EXPECT_EQ(hulk::ltl::to_nnf(once), once) << text;
+  }
+}
+
 TEST(Nnf, KeepsThePropositionTable) {
   const auto f = nnf("b & true | !a");
   ASSERT_EQ(f.propositions().size(), 2u);
