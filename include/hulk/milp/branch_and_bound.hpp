@@ -1082,7 +1082,6 @@ class branch_and_bound {
           if (lp_.lower()[j] != lo_before[j] || lp_.upper()[j] != hi_before[j])
             lp_.set_bounds(j, lo_before[j], hi_before[j]);
         backtracked = attempt == 0;
-        if (attempt == 0) continue;
       }
       if (!ok) break;
     }
