@@ -458,16 +458,20 @@ class basic_dense_simplex {
     primal_dirty_ = false;
   }
 
-  void compute_duals() {
-    vector cb(m_);
-    for (int p = 0; p < m_; ++p) cb[p] = cost_[head_[p]];
-    const vector y = binv_.transpose() * cb;
-    times_transpose(y, d_);
-    d_.head(n_) = cost_.head(n_) - d_.head(n_);
-    d_.tail(m_) = cost_.tail(m_) + y;
+  /// d = c - [A, -I]'y for row duals y.
+  void reduced_costs_for(const vector& y, vector& d) const {
+    times_transpose(y, d);
+    d.head(n_) = cost_.head(n_) - d.head(n_);
+    d.tail(m_) = cost_.tail(m_) + y;
+  }
+
+  /// Reduced costs from the row duals `y` (of `duals`), basics set to 0.
+  void compute_duals(const vector& y) {
+    reduced_costs_for(y, d_);
     for (int p = 0; p < m_; ++p) d_[head_[p]] = 0.0;
     duals_dirty_ = false;
   }
+  void compute_duals() { compute_duals(duals()); }
 
   /// Recomputes B^-1 from scratch. Rows whose logical is basic contribute an identity block,
   /// so only the kernel K = A[rows without basic logical, basic structurals] is factored:
@@ -715,13 +719,8 @@ class basic_dense_simplex {
   [[nodiscard]] double safe_dual_bound() const {
     const vector& lo = perturbed_bounds_ ? saved_lb_ : lb_;
     const vector& hi = perturbed_bounds_ ? saved_ub_ : ub_;
-    vector cb(m_);
-    for (int p = 0; p < m_; ++p) cb[p] = cost_[head_[p]];
-    const vector y = binv_.transpose() * cb;
     vector d;
-    times_transpose(y, d);
-    d.head(n_) = cost_.head(n_) - d.head(n_);
-    d.tail(m_) = cost_.tail(m_) + y;
+    reduced_costs_for(duals(), d);
     const double tiny = 1e-9;
     double bound = 0.0;
     for (int j = 0; j < total_; ++j) {
@@ -1266,7 +1265,8 @@ class basic_dense_simplex {
   /// check is a pass over the nonzeros, and the two products with B^-1 cost m^2 each.
   [[nodiscard]] bool inverse_residuals_small() {
     compute_basic_values();
-    compute_duals();
+    const vector y = duals();
+    compute_duals(y);
     const double tol = 1e-9;
     vector act = vector::Zero(m_), mag = vector::Zero(m_);
     for (int j = 0; j < n_; ++j) {
@@ -1285,9 +1285,6 @@ class basic_dense_simplex {
     for (int i = 0; i < m_; ++i)
       if (std::abs(act[i] - x_[n_ + i]) > tol * (1.0 + mag[i] + std::abs(x_[n_ + i])))
         return false;
-    vector cb(m_);
-    for (int p = 0; p < m_; ++p) cb[p] = cost_[head_[p]];
-    const vector y = binv_.transpose() * cb;
     for (int p = 0; p < m_; ++p) {
       const int j = head_[p];
       double r = cost_[j], size = std::abs(cost_[j]);
