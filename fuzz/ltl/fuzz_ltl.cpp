@@ -172,7 +172,17 @@ void run(const std::uint8_t* data, std::size_t size) {
   if (!(again == f)) violated("print then parse changed the formula:", printed);
   if (ltl::to_string(again) != printed) violated("printing is not stable:", printed);
 
-  const ltl::formula nnf = ltl::to_nnf(f);
+  std::optional<ltl::formula> made;
+  try {
+    made = ltl::to_nnf(f);
+  } catch (const hulk::parse_error& e) {
+    // Only nested '<->' can pass the NNF's node budget, and the error must say so.
+    if (std::string_view(e.what()).find("nnf_node_budget") == std::string_view::npos) throw;
+    if (printed.find("<->") == std::string::npos) violated("NNF budget hit without '<->'");
+    check_message(e, text);
+    return;
+  }
+  const ltl::formula& nnf = *made;
   if (!(ltl::to_nnf(nnf) == nnf)) violated("NNF is not idempotent:", ltl::to_string(nnf));
   const auto violation = ltl::find_co_safety_violation(f);
   if (ltl::is_co_safe(nnf) != !violation.has_value()) violated("co-safety differs on the NNF");

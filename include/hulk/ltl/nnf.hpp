@@ -7,7 +7,14 @@
 /// syntactically co-safe when its NNF uses only `X`, `F`, `U`, `M`, `&`, `|` over literals; `G`,
 /// `R` and `W` may appear only where constant folding removes them. Violations name the offending
 /// operator and its column.
+///
+/// Size. Every operator but `<->` rewrites to at most two nodes per input node, but `<->`
+/// needs both polarities of both operands, so nesting it doubles the formula per level
+/// (20 nested `<->` over atoms give 7.9 million nodes). The rewrite stops with a
+/// `hulk::parse_error` naming the outermost `<->` it was expanding once the NNF would pass
+/// `nnf_node_budget(f)` nodes: 4 |f| + `nnf_extra_nodes`, which only `<->` can reach.
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -19,6 +26,14 @@
 #include "hulk/ltl/formula.hpp"
 
 namespace hulk::ltl {
+
+/// Nodes an NNF may have beyond four per input node (see the file comment).
+inline constexpr std::size_t nnf_extra_nodes = std::size_t{1} << 16;
+
+/// The most nodes `to_nnf(f)` makes; past them it throws `hulk::parse_error`.
+[[nodiscard]] inline std::size_t nnf_node_budget(const formula& f) noexcept {
+  return 4 * f.size() + nnf_extra_nodes;
+}
 
 /// Where and why a formula is not syntactically co-safe.
 struct co_safety_violation {
@@ -45,10 +60,12 @@ namespace detail {
 
 class nnf_rewriter {
  public:
-  explicit nnf_rewriter(const formula& f) : in_(f), out_(f.propositions()) {}
+  explicit nnf_rewriter(const formula& f)
+      : in_(f), out_(f.propositions()), budget_(nnf_node_budget(f)) {}
 
   formula run() {
     const node_index root = rewrite(in_.root(), false, 0, op::not_);
+    if (out_.size() > budget_) too_large();
     // Only a G, R or W that the result still uses counts: constant folding may drop one
     // after it was made (`true <-> (c M d)` is `c M d`). Operands precede their operators,
     // so one backward pass marks what the root reaches, and the smallest such node is the
@@ -160,6 +177,7 @@ class nnf_rewriter {
 
   // neg_col/neg_op: the operator that made the current polarity negative.
   node_index rewrite(node_index i, bool negated, std::uint32_t neg_col, op neg_op) {
+    if (out_.size() > budget_) too_large();
     const formula_node& n = in_.node(i);
     const std::uint32_t col = n.column;
     switch (n.kind) {
@@ -190,10 +208,12 @@ class nnf_rewriter {
         // a <-> b == (a & b) | (!a & !b);  !(a <-> b) == (a & !b) | (!a & b)
         const std::uint32_t nc = negated ? neg_col : col;
         const op no = negated ? neg_op : op::equiv;
+        if (equiv_depth_++ == 0) equiv_column_ = col;
         const node_index pa = rewrite(n.left, false, 0, op::not_);
         const node_index na = rewrite(n.left, true, col, op::equiv);
         const node_index pb = rewrite(n.right, negated, nc, no);
         const node_index nb = rewrite(n.right, !negated, col, op::equiv);
+        --equiv_depth_;
         return mk_or(mk_and(pa, pb, col), mk_and(na, nb, col), col);
       }
       case op::next:
@@ -238,8 +258,19 @@ class nnf_rewriter {
     return out_.constant(true, col);
   }
 
+  [[noreturn]] void too_large() const {
+    throw parse_error("the negation normal form would have more than " +
+                          std::to_string(budget_) +
+                          " nodes (nnf_node_budget): '<->' copies both operands in both "
+                          "polarities, so nested '<->' double the formula per level",
+                      0, equiv_column_);
+  }
+
   const formula& in_;
   formula_builder out_;
+  std::size_t budget_;
+  std::size_t equiv_depth_ = 0;
+  std::uint32_t equiv_column_ = 0;  // of the outermost '<->' being expanded
   std::map<node_index, co_safety_violation> candidates_;  // by output node, in order made
   std::optional<co_safety_violation> violation_;
 };
@@ -247,6 +278,7 @@ class nnf_rewriter {
 }  // namespace detail
 
 /// Negation normal form with constants folded. The result may still contain G, R and W.
+/// Throws `hulk::parse_error` past `nnf_node_budget(f)` nodes (nested `<->`).
 [[nodiscard]] inline formula to_nnf(const formula& f) { return detail::nnf_rewriter(f).run(); }
 
 /// The first operator (innermost, leftmost) that keeps `f` from being syntactically

@@ -162,6 +162,54 @@ TEST(Limits, BuilderRefusesFormulasHigherThanItsLimit) {
   EXPECT_THROW((void)b.unary(hulk::ltl::op::next, i), hulk::invalid_argument);
 }
 
+// F(a<n> <-> (a<n-1> <-> ... (a1 <-> a0)...)): its NNF doubles per level.
+std::string nested_equivalences(std::size_t n) {
+  std::string s = "a0";
+  for (std::size_t k = 1; k <= n; ++k) s = "(a" + std::to_string(k) + " <-> " + s + ")";
+  return "F" + s;
+}
+
+TEST(Limits, NestedEquivalencesStopAtTheNnfBudget) {
+  // Each level rewrites its inner formula in both polarities: 2 S + 6 nodes per level.
+  std::size_t pos = 1;  // a0
+  std::size_t neg = 2;  // !a0
+  for (std::size_t n = 1; n <= 20; ++n) {
+    const std::size_t level = 1 + 2 + 3;  // a_n, !a_n, two '&' and one '|'
+    const std::size_t p = level + pos + neg;
+    const std::size_t q = level + neg + pos;
+    pos = p;
+    neg = q;
+    const std::string text = nested_equivalences(n);
+    const auto f = parse(text);
+    const std::size_t expected = pos + 1;  // and the F
+    if (expected <= hulk::ltl::nnf_node_budget(f)) {
+      EXPECT_EQ(hulk::ltl::to_nnf(f).size(), expected) << n;
+      continue;
+    }
+    try {
+      (void)hulk::ltl::to_nnf(f);
+      ADD_FAILURE() << n << " levels: an NNF of " << expected << " nodes passed the budget";
+    } catch (const hulk::parse_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("nnf_node_budget"), std::string::npos) << what;
+      EXPECT_EQ(e.column(), text.find("<->") + 1) << "the outermost '<->': " << what;
+    }
+    EXPECT_THROW((void)hulk::ltl::to_sc_ltl(f), hulk::parse_error);
+    EXPECT_THROW((void)hulk::ltl::build_automaton(f), hulk::parse_error);
+    EXPECT_GE(n, 13u) << "12 levels (30,715 nodes) fit the budget";
+  }
+}
+
+TEST(Limits, NnfBudgetGrowsWithTheFormula) {
+  // Without '<->' the NNF has at most two nodes per input node (a negated proposition),
+  // so the budget never stops it, even past nnf_extra_nodes.
+  const auto f = parse("!(" + grouped("p", "|", 30000, 500) + ")");
+  const auto nnf = hulk::ltl::to_nnf(f);
+  EXPECT_GT(nnf.size(), hulk::ltl::nnf_extra_nodes);
+  EXPECT_LE(nnf.size(), 2 * f.size());
+  EXPECT_EQ(nnf.node(nnf.root()).kind, hulk::ltl::op::and_);
+}
+
 TEST(Limits, NnfFoldsRepeatedEventuallyAndAlways) {
   EXPECT_EQ(hulk::ltl::to_nnf(parse("F F F a")), parse("F a"));
   EXPECT_EQ(hulk::ltl::to_nnf(parse("G G a")), parse("G a"));
