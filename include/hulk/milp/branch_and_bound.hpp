@@ -202,6 +202,11 @@ class branch_and_bound {
     if (cutoff_ < infinity && root_obj >= cutoff_ - tolerance(cutoff_))
       return finish(hulk::status::infeasible);
     try_integral("root");
+    const double probed = probe_objective(root_obj);
+    root_obj = probed;
+    final_bound_ = root_obj;
+    if (cutoff_ < infinity && root_obj >= cutoff_ - tolerance(cutoff_))
+      return finish(hulk::status::infeasible);
     if (opt_.cuts && !int_cols_.empty()) {
       const cut_result cr = add_root_cuts(root_obj);
       root_cuts_ = cuts_in_lp_;
@@ -217,9 +222,9 @@ class branch_and_bound {
           message_ = "the root LP relaxation failed numerically";
           return finish(hulk::status::numerical_error);
         }
-        root_obj = lp_.objective();
+        root_obj = std::max(probed, lp_.objective());
       } else {
-        root_obj = cr.objective;
+        root_obj = std::max(probed, cr.objective);
       }
       final_bound_ = root_obj;
     }
@@ -231,7 +236,7 @@ class branch_and_bound {
       rins_interval_ = opt_.rins_frequency;
       next_rins_ = opt_.rins_frequency;
     }
-    reduced_cost_tightening(root_obj, true);
+    reduced_cost_tightening(true);
 
     auto root_node = std::make_unique<bb_node>();
     root_node->bound = root_obj;
@@ -301,7 +306,7 @@ class branch_and_bound {
           continue;
         }
       }
-      reduced_cost_tightening(current->bound, false, current.get());
+      reduced_cost_tightening(false, current.get());
       // Branch.
       const branch_choice choice = select_branch(*current);
       if (choice.interrupted) {
@@ -601,9 +606,7 @@ class branch_and_bound {
   /// integer columns are set in the engine and their columns appended to `changed`; false
   /// if some row (or the cutoff row) cannot be met.
   bool propagate_engine(std::vector<int>& changed) {
-    const int rows = lp_.rows();
     Eigen::VectorXd lo = lp_.lower().head(n_), hi = lp_.upper().head(n_);
-    const Eigen::VectorXd lo0 = lo, hi0 = hi;
     const double limit = std::min(incumbent_, cutoff_);
     double obj_upper = infinity;
     if (limit < infinity) {
@@ -611,6 +614,22 @@ class branch_and_bound {
       if (objective_step_ > 0.0)
         obj_upper = objective_step_ * (std::ceil(obj_upper / objective_step_ - 1e-9) - 1.0 + 1e-6);
     }
+    if (!propagate_bounds(lo, hi, obj_upper, opt_.propagation_passes)) return false;
+    for (int j : int_cols_) {
+      if (lo[j] == lp_.lower()[j] && hi[j] == lp_.upper()[j]) continue;
+      lp_.set_bounds(j, std::min(lo[j], hi[j]), hi[j]);
+      changed.push_back(j);
+    }
+    return true;
+  }
+
+  /// Activity-based bound tightening of the structural bounds `lo`, `hi` over every row of
+  /// the engine and, when `obj_upper` is finite, the row c'x <= obj_upper, for at most
+  /// `passes` passes (fewer once a pass changes nothing). False when some row cannot be met
+  /// within the bounds (up to the feasibility tolerance 1e-6).
+  bool propagate_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi, double obj_upper,
+                        std::size_t passes) const {
+    const int rows = lp_.rows();
     const double feas = 1e-6;
     // One row as (columns, values) over [begin, end): returns -1 infeasible, 1 changed, 0.
     auto process = [&](const int* cols, const double* vals, int count, double lower,
@@ -676,7 +695,11 @@ class branch_and_bound {
           new_lo = std::ceil(new_lo - 1e-6);
           new_hi = std::floor(new_hi + 1e-6);
         }
-        const double scale = 1.0 + std::max(std::abs(lo[j]), std::abs(hi[j]));
+        // Of the finite bounds only: an infinite one made the threshold infinite (or NaN),
+        // so a column unbounded on a side was never bounded there (the makespan T of a
+        // min-max model under the cutoff, whose cap then fixes the far assignments).
+        const double scale = 1.0 + std::max(std::isfinite(lo[j]) ? std::abs(lo[j]) : 0.0,
+                                            std::isfinite(hi[j]) ? std::abs(hi[j]) : 0.0);
         if (new_lo > lo[j] + 1e-7 * scale) {
           lo[j] = integral ? new_lo : new_lo - 1e-9 * scale;
           changed = 1;
@@ -699,7 +722,7 @@ class branch_and_bound {
         }
     const auto& rc = lp_.row_columns();
     const auto& rv = lp_.row_values();
-    for (std::size_t pass = 0; pass < opt_.propagation_passes; ++pass) {
+    for (std::size_t pass = 0; pass < passes; ++pass) {
       bool changed = false;
       for (int r = 0; r < rows; ++r) {
         const int b = lp_.row_begin(r);
@@ -716,12 +739,90 @@ class branch_and_bound {
       }
       if (!changed) break;
     }
-    for (int j : int_cols_) {
-      if (lo[j] == lo0[j] && hi[j] == hi0[j]) continue;
-      lp_.set_bounds(j, std::min(lo[j], hi[j]), hi[j]);
-      changed.push_back(j);
-    }
     return true;
+  }
+
+  /// Objective probing: bound propagation with the objective row c'x <= U (as for a
+  /// cutoff at U) is monotone in U, so the largest U at which it fails bounds every
+  /// integer-feasible point from below (obj > U), often far above the LP relaxation: in the
+  /// min-max assignment T >= t_ik b_ik, a cap T <= U fixes every b_ik with t_ik > U to 0,
+  /// and a subteam's capability row then fails (the LP spreads fractions of far robots
+  /// instead). Found by doubling U from the LP bound until propagation holds, then
+  /// bisecting (at most `objective_probe_steps` propagations). When the objective is one
+  /// column, its bound moves to match and the root LP is re-solved; otherwise the bound is
+  /// kept as the root's. Returns the new root objective (engine space), or `lp_bound`.
+  double probe_objective(double lp_bound) {
+    if (!opt_.propagation || opt_.objective_probe_steps == 0 || int_cols_.empty() ||
+        !std::isfinite(lp_bound))
+      return lp_bound;
+    const Eigen::VectorXd lo0 = lp_.lower().head(n_), hi0 = lp_.upper().head(n_);
+    const std::size_t passes = std::max<std::size_t>(opt_.propagation_passes, 10);
+    std::size_t steps = 0;
+    auto holds = [&](double u) {
+      ++steps;
+      Eigen::VectorXd lo = lo0, hi = hi0;
+      return propagate_bounds(lo, hi, u, passes);
+    };
+    if (holds(lp_bound)) {
+      return lp_bound;
+    }
+    double refuted = lp_bound, held = infinity;
+    const double limit = std::min(incumbent_, cutoff_);
+    for (double width = std::max(1.0, std::abs(lp_bound));
+         steps < opt_.objective_probe_steps && std::isfinite(width); width *= 4.0) {
+      const double u = std::min(refuted + width, limit);
+      if (holds(u)) {
+        held = u;
+        break;
+      }
+      refuted = u;
+      if (u >= limit) break;
+    }
+    if (held == infinity) {
+      // Propagation fails up to the incumbent (or cutoff): nothing better exists.
+      if (refuted >= limit) return std::max(lp_bound, limit);
+      held = refuted;  // out of steps: keep what was refuted
+    }
+    const double resolution = std::max(tolerance(held), 0.01 * objective_step_);
+    while (steps < opt_.objective_probe_steps && held - refuted > resolution) {
+      const double mid = 0.5 * (refuted + held);
+      if (holds(mid))
+        held = mid;
+      else
+        refuted = mid;
+    }
+    if (!(refuted > lp_bound + tolerance(lp_bound))) return lp_bound;
+    // One objective column: obj > refuted is a bound on that column.
+    int only = -1;
+    for (int j = 0; j < n_; ++j) {
+      if (lp_.cost()[j] == 0.0) continue;
+      if (only >= 0) return refuted;
+      only = j;
+    }
+    if (only < 0) return refuted;
+    const double c = lp_.cost()[only];
+    double lo = lo0[only], hi = hi0[only];
+    if (c > 0.0)
+      lo = std::max(lo, refuted / c);
+    else
+      hi = std::min(hi, refuted / c);
+    if (mdl_.is_integer(static_cast<std::size_t>(only))) {
+      lo = std::ceil(lo - opt_.integrality_tolerance);
+      hi = std::floor(hi + opt_.integrality_tolerance);
+    }
+    if (lo > hi) return refuted;
+    lp_.set_bounds(only, lo, hi);
+    root_lb_[only] = lo;
+    root_ub_[only] = hi;
+    if (lp_.solve() != lp_outcome::optimal) {
+      // Leave the engine as it was; the bound stays valid for the root.
+      lp_.set_bounds(only, lo0[only], hi0[only]);
+      root_lb_[only] = lo0[only];
+      root_ub_[only] = hi0[only];
+      (void)lp_.solve();
+      return refuted;
+    }
+    return std::max(refuted, lp_.objective());
   }
 
   enum class node_outcome { solved, dropped, interrupted };
@@ -1091,10 +1192,13 @@ class branch_and_bound {
 
   /// Reduced-cost tightening: a nonbasic integer column at a bound with reduced cost d can
   /// move k units only if bound + d * k stays below the incumbent. At the root the result is
-  /// global; at a node it is recorded as a change of that node.
-  void reduced_cost_tightening(double node_bound, bool global, bb_node* node = nullptr) {
+  /// global; at a node it is recorded as a change of that node. The base is the engine's LP
+  /// objective, never a node bound above it (the root's objective probe): obj >= z_LP + d k
+  /// holds for the LP whose reduced costs these are, and does not for a larger base.
+  void reduced_cost_tightening(bool global, bb_node* node = nullptr) {
     if (!has_incumbent_ && cutoff_ == infinity) return;
     const double limit = std::min(incumbent_, cutoff_);
+    const double node_bound = lp_.objective();
     const double slack = limit - node_bound;
     if (!(slack >= 0.0)) return;
     const auto& d = lp_.reduced_costs();

@@ -92,6 +92,9 @@ struct milp_options {
   /// Activity-based bound propagation at every node, including the objective cutoff row.
   bool propagation = true;
   std::size_t propagation_passes = 3;
+  /// Objective probing at the root (branch_and_bound.hpp, `probe_objective`): at most this
+  /// many propagations with a trial cap on the objective (0: off).
+  std::size_t objective_probe_steps = 60;
   /// Warm-start a node from its parent's optimal basis (refactorizes) instead of from the
   /// engine's current basis (see branch_and_bound.hpp).
   bool restore_parent_basis = false;
