@@ -39,6 +39,7 @@
 #include "hulk/core/stop.hpp"
 #include "hulk/milp/detail/cuts.hpp"
 #include "hulk/milp/detail/dense_simplex.hpp"
+#include "hulk/milp/detail/presolver.hpp"
 #include "hulk/milp/detail/scaled_model.hpp"
 #include "hulk/milp/events.hpp"
 #include "hulk/milp/lp.hpp"
@@ -1079,13 +1080,21 @@ class branch_and_bound {
     o.rins_frequency = 0;
     o.cut_rounds = std::min<std::size_t>(o.cut_rounds, 2);
     o.cutoff = to_model_objective(incumbent_ - tolerance(incumbent_));
+    // Most integer columns are fixed: presolve drops the rows they settle, so the
+    // sub-search's LP is a fraction of this one's, or presolve proves the neighbourhood
+    // empty (vpm2's first four: 129 x 182 -> 97 x 122 down to 69 x 80).
+    const presolve_result pre = presolve(sub);
+    if (pre.status == presolve_status::infeasible) return;
+    const bool reduced = pre.status == presolve_status::reduced;
     // The same type as this search (no second instantiation per Stop and Observer; CI's
     // build time did not measurably change with it), with its own node limit and no events.
-    branch_and_bound search(sub, o, stop_, obs_);
+    branch_and_bound search(reduced ? pre.reduced : sub, o, stop_, obs_);
     search.limit_as_sub_search(opt_.rins_nodes);
     const solve_result r = search.run();
     rins_nodes_ += r.nodes;
-    if (r.has_incumbent && r.x.size() == n_) offer_incumbent(r.x, "rins");
+    if (!r.has_incumbent) return;
+    const Eigen::VectorXd x = reduced ? postsolve(pre, r.x) : r.x;
+    if (x.size() == n_) offer_incumbent(x, "rins");
   }
 
   enum class dive_rule { fractional, coefficient };
