@@ -203,6 +203,21 @@ class branch_and_bound {
     if (cutoff_ < infinity && root_obj >= cutoff_ - tolerance(cutoff_))
       return finish(hulk::status::infeasible);
     try_integral("root");
+    if (opt_.cuts && !int_cols_.empty()) {
+      bool fixed = false;
+      if (!probe_binaries(fixed)) return finish(hulk::status::infeasible);
+      if (fixed) {
+        const lp_outcome o = lp_.solve();
+        if (o == lp_outcome::interrupted) return finish(stop_status_);
+        if (o == lp_outcome::infeasible) return finish(hulk::status::infeasible);
+        if (o != lp_outcome::optimal) {
+          message_ = "the root LP relaxation failed numerically";
+          return finish(hulk::status::numerical_error);
+        }
+        root_obj = std::max(root_obj, lp_.objective());
+        try_integral("root");
+      }
+    }
     const double probed = probe_objective(root_obj);
     root_obj = probed;
     final_bound_ = root_obj;
@@ -824,6 +839,79 @@ class branch_and_bound {
       return refuted;
     }
     return std::max(refuted, lp_.objective());
+  }
+
+  /// Probing on binary columns at the root (Savelsbergh, "Preprocessing and probing
+  /// techniques for mixed integer programming problems", ORSA J. Computing 6 (1994)): each
+  /// binary y is fixed to 0 and to 1 in turn and the root bounds propagated
+  /// (`propagate_bounds`). A side that fails fixes y to the other one (both: the model has
+  /// no integer point). Every bound the propagation moves is kept as an implication
+  /// "y = s implies x <= v" (or >= v), from which `separate_cuts` makes implied-bound cuts:
+  /// x <= u - (u - v) y for s = 1 and x <= v + (u - v) y for s = 0 (u the global bound;
+  /// lower bounds alike). On a big-M row x <= M y whose x other rows cap at v < M once y = 1
+  /// this is the tighter x <= v y. Work is bounded by `probing_work` row-nonzero visits.
+  /// Returns false when the model has no integer point; `fixed` tells whether some column
+  /// was fixed (the root LP must then be re-solved).
+  bool probe_binaries(bool& fixed_any) {
+    implications_.clear();
+    fixed_any = false;
+    if (!opt_.propagation || opt_.probing_work == 0) return true;
+    // Activity arithmetic loses the small terms of a row whose coefficients span many
+    // orders (1e16 x + 1e-300 y): bounds inferred there are noise, and cuts made from
+    // them cut off optima (MilpBadlyScaledProperty). Such models are not probed.
+    std::size_t nnz = 0;
+    const auto& rv = lp_.row_values();
+    for (int r = 0; r < lp_.rows(); ++r) {
+      double big = 0.0, small = infinity;
+      for (int q = lp_.row_begin(r); q < lp_.row_end(r); ++q) {
+        const double a = std::abs(rv[static_cast<std::size_t>(q)]);
+        big = std::max(big, a);
+        small = std::min(small, a);
+      }
+      if (big > probing_max_dynamism * small) return true;
+      nnz += static_cast<std::size_t>(lp_.row_end(r) - lp_.row_begin(r));
+    }
+    constexpr std::size_t passes = 5;
+    const std::size_t per_probe = std::max<std::size_t>(1, passes * (nnz + n_));
+    std::size_t work = 0;
+    Eigen::VectorXd lo, hi;
+    for (int y : int_cols_) {
+      if (work + 2 * per_probe > opt_.probing_work) break;
+      if (lp_.lower()[y] != 0.0 || lp_.upper()[y] != 1.0) continue;
+      const Eigen::VectorXd lo0 = lp_.lower().head(n_), hi0 = lp_.upper().head(n_);
+      bool side_ok[2] = {false, false};
+      for (int side = 0; side < 2; ++side) {
+        work += per_probe;
+        lo = lo0;
+        hi = hi0;
+        lo[y] = hi[y] = side;
+        side_ok[side] = propagate_bounds(lo, hi, infinity, passes);
+        if (!side_ok[side]) continue;
+        for (int x = 0; x < n_; ++x) {
+          if (x == y || implications_.size() >= max_implications) continue;
+          const double scale = 1.0 + std::max(std::isfinite(lo0[x]) ? std::abs(lo0[x]) : 0.0,
+                                              std::isfinite(hi0[x]) ? std::abs(hi0[x]) : 0.0);
+          if (hi[x] < hi0[x] - 1e-6 * scale && std::isfinite(hi0[x]))
+            implications_.push_back({y, x, side == 1, true, hi[x]});
+          if (lo[x] > lo0[x] + 1e-6 * scale && std::isfinite(lo0[x]))
+            implications_.push_back({y, x, side == 1, false, lo[x]});
+        }
+      }
+      if (!side_ok[0] && !side_ok[1]) return false;
+      if (!side_ok[0] || !side_ok[1]) {
+        const double v = side_ok[1] ? 1.0 : 0.0;
+        lp_.set_bounds(y, v, v);
+        root_lb_[y] = root_ub_[y] = v;
+        fixed_any = true;
+      }
+    }
+    if (fixed_any) {
+      // Implications of a column fixed since are void; the others stay valid.
+      std::erase_if(implications_, [&](const implication& im) {
+        return lp_.lower()[im.y] == lp_.upper()[im.y];
+      });
+    }
+    return true;
   }
 
   enum class node_outcome { solved, dropped, interrupted };
@@ -1623,7 +1711,39 @@ class branch_and_bound {
       }
     }
     if (opt_.aggregated_mir_cuts) separate_aggregated_mir(ctx, lim, cuts);
+    if (!implications_.empty()) separate_implied_bounds(ctx, lim, cuts);
     return cuts;
+  }
+
+  /// Implied-bound cuts from the implications of `probe_binaries`, when the LP point
+  /// violates them by more than 1e-6 (see there for their form).
+  void separate_implied_bounds(const cut_context& ctx, const cut_limits& lim,
+                               std::vector<cut_candidate>& cuts) const {
+    const auto& x = ctx.x;
+    for (const implication& im : implications_) {
+      const double l = ctx.lower[im.x], u = ctx.upper[im.x];
+      if (ctx.lower[im.y] == ctx.upper[im.y]) continue;
+      // coef_x x + coef_y y >= rhs
+      double coef_x = 0.0, coef_y = 0.0, rhs = 0.0;
+      if (im.upper) {
+        if (!std::isfinite(u) || !(im.value < u)) continue;
+        coef_x = -1.0;
+        coef_y = im.when_one ? -(u - im.value) : (u - im.value);
+        rhs = im.when_one ? -u : -im.value;
+      } else {
+        if (!std::isfinite(l) || !(im.value > l)) continue;
+        coef_x = 1.0;
+        coef_y = im.when_one ? -(im.value - l) : (im.value - l);
+        rhs = im.when_one ? l : im.value;
+      }
+      const double violation = rhs - coef_x * x[im.x] - coef_y * x[im.y];
+      if (!(violation > 1e-6 * (1.0 + std::abs(rhs)))) continue;
+      Eigen::VectorXd coef = Eigen::VectorXd::Zero(ctx.n);
+      coef[im.x] = coef_x;
+      coef[im.y] = coef_y;
+      if (auto c = finish_cut(std::move(coef), rhs, ctx, lim, "implied_bound"))
+        cuts.push_back(std::move(*c));
+    }
   }
 
   /// Aggregated c-MIR cuts (detail/cuts.hpp, `aggregated_mir`) from start rows that have a
@@ -1789,6 +1909,15 @@ class branch_and_bound {
   pseudo_costs pc_;
   int n_ = 0;
   std::vector<int> int_cols_;
+  /// "Binary y = when_one implies x <= value (upper) or x >= value", from `probe_binaries`.
+  struct implication {
+    int y, x;
+    bool when_one, upper;
+    double value;
+  };
+  std::vector<implication> implications_;
+  static constexpr std::size_t max_implications = 100000;
+  static constexpr double probing_max_dynamism = 1e7;
   std::vector<int> applied_;
   std::vector<std::uint32_t> target_stamp_;
   std::uint32_t stamp_ = 0;

@@ -32,7 +32,7 @@ struct incumbent_event {
 struct cut_event {
   std::span<const double> coefficients;  ///< One entry per column.
   double lower;                          ///< Right-hand side of `coefficients' x >= lower`.
-  const char* separator;                 ///< "gomory", "cover", "mir" or "aggregated_mir".
+  const char* separator;                 ///< "gomory", "cover", "mir", "aggregated_mir", "implied_bound".
   std::size_t round;                     ///< Root cut round, from 0.
 };
 

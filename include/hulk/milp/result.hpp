@@ -95,6 +95,10 @@ struct milp_options {
   /// Objective probing at the root (branch_and_bound.hpp, `probe_objective`): at most this
   /// many propagations with a trial cap on the objective (0: off).
   std::size_t objective_probe_steps = 60;
+  /// Probing on binary columns at the root, with cuts on (branch_and_bound.hpp,
+  /// `probe_binaries`): fixings and implied-bound cuts, at most this many row-nonzero
+  /// visits in all (0: off).
+  std::size_t probing_work = 20000000;
   /// Warm-start a node from its parent's optimal basis (refactorizes) instead of from the
   /// engine's current basis (see branch_and_bound.hpp).
   bool restore_parent_basis = false;
