@@ -76,6 +76,19 @@ outcome solve_with(const instance& in, std::size_t probe_steps) {
 
 int cases(int n) { return std::max(1, n / HULK_TEST_CASE_DIVISOR); }
 
+// Solves `in` with the probe on and checks the status and optimum against `truth`
+// (enumeration); returns whether the instance is feasible (and so worth more checks).
+bool probed_matches_enumeration(const instance& in, double truth, int c, outcome& probed) {
+  probed = solve_with(in, milp_options{}.objective_probe_steps);
+  if (!std::isfinite(truth)) {
+    EXPECT_EQ(probed.result.status, hulk::status::infeasible) << "case " << c;
+    return false;
+  }
+  EXPECT_EQ(probed.result.status, hulk::status::optimal) << "case " << c;
+  EXPECT_NEAR(probed.result.objective, truth, 1e-6 * (1.0 + truth)) << "case " << c;
+  return probed.result.status == hulk::status::optimal;
+}
+
 TEST(MilpObjectiveProbe, RootBoundReachesTheCapabilityThresholdAndNeverPassesTheOptimum) {
   std::mt19937_64 rng(301);
   const int count = cases(400);
@@ -83,14 +96,9 @@ TEST(MilpObjectiveProbe, RootBoundReachesTheCapabilityThresholdAndNeverPassesThe
   for (int c = 0; c < count; ++c) {
     const instance in = random_instance(rng, 0.1, false);
     const double truth = enumerate(in);
-    const outcome probed = solve_with(in, milp_options{}.objective_probe_steps);
-    if (!std::isfinite(truth)) {
-      EXPECT_EQ(probed.result.status, hulk::status::infeasible) << "case " << c;
-      continue;
-    }
+    outcome probed;
+    if (!probed_matches_enumeration(in, truth, c, probed)) continue;
     ++feasible;
-    ASSERT_EQ(probed.result.status, hulk::status::optimal) << "case " << c;
-    EXPECT_NEAR(probed.result.objective, truth, 1e-6 * (1.0 + truth)) << "case " << c;
     if (std::isnan(probed.root)) continue;  // closed before any node event
     const double tol = 1e-6 * (1.0 + truth);
     EXPECT_LE(probed.root, truth + tol) << "case " << c << ": the probe cut off the optimum";
@@ -115,13 +123,8 @@ TEST(MilpObjectiveProbe, OffLatticeRootBoundNeverPassesTheOptimum) {
   for (int c = 0; c < count; ++c) {
     const instance in = random_instance(rng, 0.1, true);
     const double truth = enumerate(in);
-    const outcome probed = solve_with(in, milp_options{}.objective_probe_steps);
-    if (!std::isfinite(truth)) {
-      EXPECT_EQ(probed.result.status, hulk::status::infeasible) << "case " << c;
-      continue;
-    }
-    ASSERT_EQ(probed.result.status, hulk::status::optimal) << "case " << c;
-    EXPECT_NEAR(probed.result.objective, truth, 1e-6 * (1.0 + truth)) << "case " << c;
+    outcome probed;
+    if (!probed_matches_enumeration(in, truth, c, probed)) continue;
     if (!std::isnan(probed.root)) {
       EXPECT_LE(probed.root, truth + 1e-6 * (1.0 + truth)) << "case " << c;
     }
