@@ -774,7 +774,9 @@ class branch_and_bound {
     const Eigen::VectorXd lo0 = lp_.lower().head(n_), hi0 = lp_.upper().head(n_);
     const std::size_t passes = std::max<std::size_t>(opt_.propagation_passes, 10);
     std::size_t steps = 0;
+    // A stop ends the search for U early; what was refuted so far stays a valid bound.
     auto holds = [&](double u) {
+      if (check_stop()) steps = opt_.objective_probe_steps;
       ++steps;
       Eigen::VectorXd lo = lo0, hi = hi0;
       return propagate_bounds(lo, hi, u, passes);
@@ -876,7 +878,7 @@ class branch_and_bound {
     std::size_t work = 0;
     Eigen::VectorXd lo, hi;
     for (int y : int_cols_) {
-      if (work + 2 * per_probe > opt_.probing_work) break;
+      if (work + 2 * per_probe > opt_.probing_work || check_stop()) break;
       if (lp_.lower()[y] != 0.0 || lp_.upper()[y] != 1.0) continue;
       const Eigen::VectorXd lo0 = lp_.lower().head(n_), hi0 = lp_.upper().head(n_);
       bool side_ok[2] = {false, false};
