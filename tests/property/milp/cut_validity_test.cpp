@@ -387,7 +387,7 @@ TEST(MilpCutValidity, BinaryKnapsackCutsHoldAtEveryBinaryPoint) {
   report(t, cases(2000));
   EXPECT_GT(t.checked["cover"], 50u);
   EXPECT_GT(t.checked["gomory"], 50u);
-  EXPECT_GT(t.checked["implied_bound"], 100u);
+  EXPECT_GT(t.checked["implied_bound"], static_cast<std::size_t>(cases(100)));
   EXPECT_GT(t.points, 1000u);
 }
 
@@ -405,7 +405,7 @@ TEST(MilpCutValidity, FlowCutsHoldAtEveryVertexOfEveryIntegerPoint) {
   run(family::flow, 17, cases(1500), t);
   report(t, cases(1500));
   EXPECT_GT(t.checked["aggregated_mir"], 100u);
-  EXPECT_GT(t.checked["implied_bound"], 100u);
+  EXPECT_GT(t.checked["implied_bound"], static_cast<std::size_t>(cases(100)));
   EXPECT_GT(t.points, 1000u);
 }
 
