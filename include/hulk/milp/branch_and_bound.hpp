@@ -223,6 +223,8 @@ class branch_and_bound {
     final_bound_ = root_obj;
     if (cutoff_ < infinity && root_obj >= cutoff_ - tolerance(cutoff_))
       return finish(hulk::status::infeasible);
+    // A stop inside the probes may have left the root LP unsolved; their bound holds.
+    if (stopped_) return finish(stop_status_);
     if (opt_.cuts && !int_cols_.empty()) {
       const cut_result cr = add_root_cuts(root_obj);
       root_cuts_ = cuts_in_lp_;
@@ -1718,10 +1720,17 @@ class branch_and_bound {
   }
 
   /// Implied-bound cuts from the implications of `probe_binaries`, when the LP point
-  /// violates them by more than 1e-6 (see there for their form).
+  /// violates them by more than 1e-6 (see there for their form). Only the
+  /// `max_cuts_per_round` most efficacious become dense candidates (a round takes no more).
   void separate_implied_bounds(const cut_context& ctx, const cut_limits& lim,
                                std::vector<cut_candidate>& cuts) const {
     const auto& x = ctx.x;
+    struct violated {
+      double efficacy;
+      int x, y;
+      double coef_x, coef_y, rhs;
+    };
+    std::vector<violated> found;
     for (const implication& im : implications_) {
       const double l = ctx.lower[im.x], u = ctx.upper[im.x];
       if (ctx.lower[im.y] == ctx.upper[im.y]) continue;
@@ -1740,10 +1749,19 @@ class branch_and_bound {
       }
       const double violation = rhs - coef_x * x[im.x] - coef_y * x[im.y];
       if (!(violation > 1e-6 * (1.0 + std::abs(rhs)))) continue;
+      found.push_back({violation / std::hypot(coef_x, coef_y), im.x, im.y, coef_x, coef_y, rhs});
+    }
+    const std::size_t keep = std::min(found.size(), max_cuts_per_round);
+    std::partial_sort(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(keep),
+                      found.end(), [](const violated& a, const violated& b) {
+                        return a.efficacy > b.efficacy;
+                      });
+    for (std::size_t k = 0; k < keep; ++k) {
+      const violated& v = found[k];
       Eigen::VectorXd coef = Eigen::VectorXd::Zero(ctx.n);
-      coef[im.x] = coef_x;
-      coef[im.y] = coef_y;
-      if (auto c = finish_cut(std::move(coef), rhs, ctx, lim, "implied_bound"))
+      coef[v.x] = v.coef_x;
+      coef[v.y] = v.coef_y;
+      if (auto c = finish_cut(std::move(coef), v.rhs, ctx, lim, "implied_bound"))
         cuts.push_back(std::move(*c));
     }
   }

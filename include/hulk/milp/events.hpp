@@ -32,7 +32,8 @@ struct incumbent_event {
 struct cut_event {
   std::span<const double> coefficients;  ///< One entry per column.
   double lower;                          ///< Right-hand side of `coefficients' x >= lower`.
-  const char* separator;                 ///< "gomory", "cover", "mir", "aggregated_mir", "implied_bound".
+  /// "gomory", "cover", "mir", "aggregated_mir" or "implied_bound".
+  const char* separator;
   std::size_t round;                     ///< Root cut round, from 0.
 };
 
